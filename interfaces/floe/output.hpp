@@ -24,6 +24,14 @@ class FieldSeriesWriter {
   void open(const std::string& dir, const std::string& name);
   bool isOpen() const { return file_ >= 0; }
 
+  // Restart support. snapshot(): the writer's state (outputs written so far) as text, for a
+  // module checkpoint ("" when not open: nothing written yet). resume(): reopens DIR/<name>_fields.h5 of the checkpointed run, drops
+  // any output written after the snapshot and continues from there (the XDMF is rewritten).
+  // Modules keep the snapshot read from a checkpoint and resume at their next writeOutput(),
+  // where the output directory and instance name are known.
+  std::string snapshot() const;
+  void resume(const std::string& dir, const std::string& name, const std::string& snapshot);
+
   // Geometry and topology. Called once for a fixed mesh (before the first beginStep), or
   // inside a step for a mesh that moves (hull). points: 3 per point; cells: nodes_per_cell
   // indices per cell (ignored for Polyvertex).

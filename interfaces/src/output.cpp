@@ -3,9 +3,11 @@
 #include <hdf5.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 
 namespace floe {
@@ -81,6 +83,77 @@ void FieldSeriesWriter::open(const std::string& dir, const std::string& name) {
   steps_.clear();
   mesh_version_ = 0;
   n_points_ = n_cells_ = 0;
+}
+
+std::string FieldSeriesWriter::snapshot() const {
+  if (file_ < 0) return "";
+  std::ostringstream o;
+  o << "floe-fields 1\n" << static_cast<int>(topology_) << " " << mesh_version_ << " " << n_points_ << " " << n_cells_
+    << " " << (mesh_points_.empty() ? "-" : mesh_points_) << " " << (mesh_cells_.empty() ? "-" : mesh_cells_) << "\n"
+    << steps_.size() << "\n";
+  for (const Step& s : steps_) {
+    char t[40];
+    std::snprintf(t, sizeof t, "%a", s.time);  // exact
+    o << t << " " << (s.points.empty() ? "-" : s.points) << " " << (s.cells.empty() ? "-" : s.cells) << " "
+      << s.n_points << " " << s.n_cells << " " << s.attributes.size() << "\n";
+    for (const Attribute& a : s.attributes)
+      o << a.name << " " << a.dataset << " " << a.components << " " << (a.cell ? 1 : 0) << "\n";
+  }
+  return o.str();
+}
+
+void FieldSeriesWriter::resume(const std::string& dir, const std::string& name, const std::string& snapshot) {
+  close();
+  std::istringstream in(snapshot);
+  std::string tag, t, pts, cells;
+  int version = 0, topo = 0;
+  std::size_t n_steps = 0;
+  auto dash = [](const std::string& s) { return s == "-" ? std::string() : s; };
+  if (!(in >> tag >> version) || tag != "floe-fields" || version != 1)
+    throw std::runtime_error("field output of '" + name + "': the checkpoint holds no field-writer state");
+  in >> topo >> mesh_version_ >> n_points_ >> n_cells_ >> pts >> cells >> n_steps;
+  topology_ = static_cast<Topology>(topo);
+  mesh_points_ = dash(pts);
+  mesh_cells_ = dash(cells);
+  steps_.clear();
+  for (std::size_t i = 0; i < n_steps && in; ++i) {
+    Step s;
+    std::size_t n_attr = 0;
+    in >> t >> pts >> cells >> s.n_points >> s.n_cells >> n_attr;
+    s.time = std::strtod(t.c_str(), nullptr);
+    s.points = dash(pts);
+    s.cells = dash(cells);
+    for (std::size_t a = 0; a < n_attr; ++a) {
+      Attribute at;
+      int cell = 0;
+      in >> at.name >> at.dataset >> at.components >> cell;
+      at.cell = cell != 0;
+      s.attributes.push_back(at);
+    }
+    steps_.push_back(std::move(s));
+  }
+  if (!in) throw std::runtime_error("field output of '" + name + "': the checkpointed field-writer state is truncated");
+  dir_ = dir;
+  name_ = name;
+  h5_name_ = name + "_fields.h5";
+  std::string path = (std::filesystem::path(dir) / h5_name_).string();
+  if (!std::filesystem::exists(path)) throw std::runtime_error("cannot resume field output: " + path + " is missing");
+  file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (file_ < 0) throw std::runtime_error("cannot resume field output: cannot open " + path);
+  // Outputs written after the checkpoint are dropped: the restarted run writes them again.
+  hid_t f = static_cast<hid_t>(file_);
+  for (std::size_t i = steps_.size();; ++i) {
+    std::string g = "/step_" + std::to_string(i);
+    if (H5Lexists(f, g.c_str(), H5P_DEFAULT) <= 0) break;
+    H5Ldelete(f, g.c_str(), H5P_DEFAULT);
+  }
+  if (H5Lexists(f, "/mesh", H5P_DEFAULT) > 0)
+    for (int v = mesh_version_;; ++v) {
+      std::string g = "/mesh/" + std::to_string(v);
+      if (H5Lexists(f, g.c_str(), H5P_DEFAULT) <= 0) break;
+      H5Ldelete(f, g.c_str(), H5P_DEFAULT);
+    }
+  writeXdmf();
 }
 
 std::string FieldSeriesWriter::writeDataset(const std::string& path, std::span<const double> v, int columns) {

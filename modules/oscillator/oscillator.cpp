@@ -1,5 +1,7 @@
 #include "oscillator.hpp"
 
+#include "floe/checkpoint.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -110,11 +112,19 @@ double Oscillator::energy() const {
 }
 
 void Oscillator::scalars(Scalars& out) const {
-  for (int i = 0; i < c_.masses && i < 64; ++i) out.set("u" + std::to_string(i), u_[i]);
+  for (int i = 0; i < c_.masses && i < 64; ++i) {
+    std::string name = "u";  // (not "u" + std::to_string(i): a GCC 12 -Wrestrict false positive)
+    name += std::to_string(i);
+    out.set(name, u_[i]);
+  }
   out.set("energy_J", energy());
 }
 
 void Oscillator::writeOutput(const OutputRequest& r) {
+  if (!writer_.isOpen() && !resume_fields_.empty()) {
+    writer_.resume(r.dir, r.name, resume_fields_);
+    resume_fields_.clear();
+  }
   if (!writer_.isOpen()) {
     writer_.open(r.dir, r.name);
     std::vector<double> pts;
@@ -132,6 +142,30 @@ void Oscillator::writeOutput(const OutputRequest& r) {
   writer_.pointField("velocity_x", v_, 1);
   writer_.endStep();
   if (r.last) writer_.close();
+}
+
+void Oscillator::saveCheckpoint(const std::string& path) const {
+  CheckpointWriter w(path, "floe-oscillator");
+  w.put("u", u_);
+  w.put("v", v_);
+  w.put("dt", dt_);
+  double coupling[3] = {coupling_force_in_, partner_displacement_, coupling_force_out_};
+  w.put("coupling", coupling);
+  w.putText("fields", writer_.snapshot());
+  w.commit();
+}
+
+void Oscillator::restoreCheckpoint(const std::string& path) {
+  CheckpointReader r(path, "floe-oscillator");
+  r.get("u", u_);
+  r.get("v", v_);
+  dt_ = r.scalar("dt");
+  double coupling[3];
+  r.get("coupling", coupling);
+  coupling_force_in_ = coupling[0];
+  partner_displacement_ = coupling[1];
+  coupling_force_out_ = coupling[2];
+  resume_fields_ = r.text("fields");
 }
 
 std::map<std::string, double> Oscillator::finalize() {

@@ -53,6 +53,8 @@ class Oscillator final : public Module {
   void scalars(Scalars& out) const override;
   void writeOutput(const OutputRequest& r) override;
   std::map<std::string, double> finalize() override;
+  void saveCheckpoint(const std::string& path) const override;
+  void restoreCheckpoint(const std::string& path) override;
 
  private:
   double energy() const;
@@ -63,6 +65,7 @@ class Oscillator final : public Module {
   double partner_displacement_ = 0;   // of the other chain's end node
   double coupling_force_out_ = 0;     // on the other chain's end node, step n
   FieldSeriesWriter writer_;
+  std::string resume_fields_;  // field-writer state from a checkpoint, resumed at the next output
 };
 
 }  // namespace floe::oscillator
