@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "floe/params.hpp"
+
 namespace floe::hull {
 
 namespace {
@@ -100,6 +102,32 @@ LindqvistResult lindqvist(const LindqvistInput& in) {
   r.speed_m_per_s = v;
   r.ice_thickness_m = h;
   return r;
+}
+
+LindqvistInput parseLindqvistIce(const Params& p, LindqvistInput in) {
+  in.ice_thickness_m = p.number("thickness", Range::positive());
+  in.bending_strength_Pa = p.number("bending_strength", in.bending_strength_Pa, Range::positive());
+  in.youngs_modulus_Pa = p.number("youngs_modulus", in.youngs_modulus_Pa, Range::positive());
+  in.poisson_ratio = p.number("poissons_ratio", in.poisson_ratio, Range::closed(0.0, 0.49));
+  in.ice_density = p.number("density", in.ice_density, Range::positive());
+  in.water_density = p.number("water_density", in.water_density, Range::positive());
+  in.gravity = p.number("gravity", in.gravity, Range::positive());
+  in.friction = p.number("friction", in.friction, Range::closed(0.0, 1.0));
+  if (!(in.ice_density < in.water_density))
+    p.fail("density", "ice denser than water (water_density " + std::to_string(in.water_density) + ") does not float");
+  return in;
+}
+
+std::map<std::string, double> lindqvistKeys(const LindqvistResult& r) {
+  return {{"lindqvist_crushing_N", r.crushing_N},
+          {"lindqvist_bending_N", r.bending_N},
+          {"lindqvist_submersion_N", r.submersion_N},
+          {"lindqvist_total_N", r.total_N},
+          {"stem_angle_deg", r.stem_angle_deg},
+          {"waterline_angle_deg", r.waterline_angle_deg},
+          {"flare_angle_deg", r.flare_angle_deg},
+          {"speed_m_per_s", r.speed_m_per_s},
+          {"ice_thickness_m", r.ice_thickness_m}};
 }
 
 }  // namespace floe::hull

@@ -11,6 +11,12 @@
 #pragma once
 
 #include <limits>
+#include <map>
+#include <string>
+
+namespace floe {
+class Params;
+}
 
 namespace floe::hull {
 
@@ -49,6 +55,22 @@ LindqvistResult lindqvist(const LindqvistInput& in);
 
 // psi = arctan(tan(phi) / sin(alpha)) [deg].
 double lindqvistFlareAngleDeg(double stem_angle_deg, double waterline_angle_deg);
+
+// The ice properties of a hull scene section's `ice:` block (docs/hull.md): `thickness` [m]
+// (required), `bending_strength` [Pa], `youngs_modulus` [Pa], `poissons_ratio`, `density`
+// [kg/m^3], `water_density` [kg/m^3], `gravity` [m/s^2], `friction` (ship-ice); defaults: Liu,
+// Xue & Lu (2023) Tables 2-3 (friction 0.15), sea water 1025 kg/m^3, g 9.81. The hull's own
+// dimensions, angles and speed are left at `base` (the caller fills them). Throws ConfigError
+// naming the key.
+LindqvistInput parseLindqvistIce(const Params& ice, LindqvistInput base = {});
+
+// The keys every consumer reports (summary.json of a ship scene, `floe lindqvist`): the three
+// components, each with its speed factor, their total, and the inputs used.
+std::map<std::string, double> lindqvistKeys(const LindqvistResult& r);
+inline const char* const kLindqvistKeyNames[] = {
+    "lindqvist_crushing_N", "lindqvist_bending_N", "lindqvist_submersion_N", "lindqvist_total_N",
+    "stem_angle_deg",       "waterline_angle_deg", "flare_angle_deg",        "speed_m_per_s",
+    "ice_thickness_m"};
 
 constexpr double kKnot = 1852.0 / 3600.0;  // m/s per knot
 

@@ -13,6 +13,7 @@
 
 #include "coupler.hpp"
 #include "floe/wire.hpp"
+#include "lindqvist_cmd.hpp"
 #include "modules_cmd.hpp"
 #include "scene.hpp"
 
@@ -23,6 +24,7 @@ int usage(FILE* f) {
                "usage:\n"
                "  floe run SCENE --out DIR [--set KEY=VALUE]... [--quiet]\n"
                "  floe check SCENE [--set KEY=VALUE]...\n"
+               "  floe lindqvist SCENE [--set KEY=VALUE]...\n"
                "  floe modules\n"
                "  floe --version\n"
                "\nSCENE is a YAML file (see configs/ and docs/scene-format.md); --set overrides any key,\n"
@@ -42,6 +44,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (cmd == "modules") return listModules();
+  if (cmd == "lindqvist") return lindqvistCommand(argc, argv);
   if (cmd != "run" && cmd != "check") {
     std::fprintf(stderr, "floe: unknown command '%s'\n", cmd.c_str());
     return usage(stderr);
