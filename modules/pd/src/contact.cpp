@@ -1,6 +1,8 @@
 // Ship-ice physics of the PD module: gravity/buoyancy (eq. 19-21) and hull contact (eq. 22-28).
 #include "contact.hpp"
 
+#include "floe/checkpoint.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -13,6 +15,7 @@ WaterOptions parseWater(const floe::Params& p) {
   w.density = p.number("density", w.density, floe::Range::positive());
   w.gravity = p.number("gravity", w.gravity, floe::Range::nonNegative());
   if (p.has("level")) w.level = p.number("level");
+  w.drag_coefficient = p.number("drag_coefficient", w.drag_coefficient, floe::Range::closed(0.0, 10.0));
   p.finish();
   return w;
 }
@@ -159,10 +162,30 @@ void ShipIce::apply(const Model& m, std::array<std::vector<double>, 3>& f) {
 }
 
 // Eq. 19-21: b_z = -g rho_i + g rho_w l_w / d, l_w the immersed height of the particle (a cube of
-// side d = dx centred at its current z).
+// side d = dx centred at its current z). Optional drag (drag_coefficient > 0): a broken-off
+// particle pushed by the hull is slowed by the water instead of flying on at its rebound speed.
 void ShipIce::applyWater(const Model& m, std::array<std::vector<double>, 3>& f) {
   const auto& uz = m.displacement()[2];
   double* fz = f[2].data();
+  if (water.drag_coefficient > 0) {
+    const auto& v = m.velocity();
+    const double *vx = v[0].data(), *vy = v[1].data(), *vz = v[2].data();
+    double *fx = f[0].data(), *fy = f[1].data();
+    const double k = 0.5 * water.density * water.drag_coefficient / dx_, d = dx_, zw = zw_;
+    const std::size_t n = sites_.size();
+    const double* zr = ref_[2].data();
+    const std::uint32_t* s = sites_.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t q = 0; q < n; ++q) {
+      const std::uint32_t gi = s[q];
+      const double lw = std::clamp(zw - (zr[q] + uz[gi] - 0.5 * d), 0.0, d);
+      const double a = vx[gi], b = vy[gi], c = vz[gi];
+      const double w = k * (lw / d) * std::sqrt(a * a + b * b + c * c);
+      fx[gi] -= w * a;
+      fy[gi] -= w * b;
+      fz[gi] -= w * c;
+    }
+  }
   const double g = water.gravity, ri = rho_, rw = water.density, d = dx_, zw = zw_;
   double sum = 0;
   const std::size_t n = sites_.size();
@@ -436,6 +459,38 @@ void ShipIce::results(std::map<std::string, double>& r) const {
     r["contact_max_pair_force_N"] = max_force_;
     r["contact_particles_total"] = static_cast<double>(sites_.size());
   }
+}
+
+void ShipIce::saveState(floe::CheckpointWriter& w) const {
+  const double state[] = {have_prev_ ? 1.0 : 0.0, buoy_z_, fsum_[0], fsum_[1], fsum_[2],
+                          static_cast<double>(contacts_), static_cast<double>(candidates_),
+                          static_cast<double>(max_candidates_), max_force_, hull_on_ ? 1.0 : 0.0};
+  w.put("ship_state", state);
+  w.put("ship_hull_x", hx_);
+  w.put("ship_hull_prev", hprev_);
+  w.put("ship_hull_v", hvel_);
+  w.put("ship_hull_force", vforce_);
+  w.put("ship_hull_normals", tn_);
+}
+
+void ShipIce::restoreState(const floe::CheckpointReader& r) {
+  double state[10];
+  r.get("ship_state", state);
+  if ((state[9] != 0) != hull_on_)
+    throw std::runtime_error(std::string("pd: checkpoint ") + (hull_on_ ? "has no hull contact, this scene has one"
+                                                                        : "has hull contact, this scene has none"));
+  have_prev_ = state[0] != 0;
+  buoy_z_ = state[1];
+  fsum_ = {state[2], state[3], state[4]};
+  contacts_ = static_cast<std::int64_t>(state[5]);
+  candidates_ = static_cast<std::int64_t>(state[6]);
+  max_candidates_ = static_cast<std::int64_t>(state[7]);
+  max_force_ = state[8];
+  r.get("ship_hull_x", hx_);
+  r.get("ship_hull_prev", hprev_);
+  r.get("ship_hull_v", hvel_);
+  r.get("ship_hull_force", vforce_);
+  r.get("ship_hull_normals", tn_);
 }
 
 }  // namespace floe::pd

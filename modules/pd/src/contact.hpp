@@ -25,6 +25,11 @@
 #include "floe/params.hpp"
 #include "pd_model.hpp"
 
+namespace floe {
+class CheckpointWriter;
+class CheckpointReader;
+}  // namespace floe
+
 namespace floe::pd {
 
 struct WaterOptions {
@@ -32,6 +37,9 @@ struct WaterOptions {
   double density = 1025.0;  // rho_w [kg/m^3]
   double gravity = 9.81;    // g [m/s^2]
   double level = std::numeric_limits<double>::quiet_NaN();  // z_w [m]; NaN: floating equilibrium
+  // Quadratic drag of still water on the immersed part of each particle (not in the paper):
+  // f = -1/2 rho_w C_d |v| v (l_w / d) / d [N/m^3], a cube face d^2 per particle. 0: off.
+  double drag_coefficient = 0.0;
 };
 
 struct ContactOptions {
@@ -66,6 +74,10 @@ class ShipIce {
   void scalars(floe::Scalars& out) const;
   void results(std::map<std::string, double>& r) const;
   double waterLevel() const { return zw_; }
+  std::int64_t contactPairs() const { return contacts_; }  // of the last step
+  // Restart: hull positions and velocities, reactions, diagnostics (after adoptHull/setDt).
+  void saveState(floe::CheckpointWriter& w) const;
+  void restoreState(const floe::CheckpointReader& r);
 
  private:
   void applyWater(const Model& m, std::array<std::vector<double>, 3>& f);

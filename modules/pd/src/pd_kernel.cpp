@@ -1,4 +1,5 @@
 // The PD time step: bond forces (eq. 2-4, 10) and central-difference / ADR integration (eq. 12-13).
+#include <algorithm>
 #include <cmath>
 
 #include "pd_model.hpp"
@@ -119,12 +120,88 @@ void Model::computeForces(bool energy) {
   sums_.broken = nb;
 }
 
+// Energy-balance work (StepSums::work): trapezoidal, consistent with the energy at t_n: the
+// interval [t_{n-1}, t_n] gets 1/2 (f^{n-1} + f^n) . (u^n - u^{n-1}) for every non-bond force.
+// Step n adds the f^n half of the past interval (A, with u^n - u^{n-1} = dt v^{n-1/2}, the
+// velocity before the integration) and keeps the f^n half of the coming one (B, with
+// u^{n+1} - u^n = dt v^{n+1/2}) in pending_work_ for step n + 1.
 void Model::step(std::uint64_t n, double dt, const double* adr_global) {
   computeForces(cfg_.energy);
+  const bool past = !first_step_;  // no interval before t_0
+  double wa = 0;                   // A: f^n . du^{n-1} (x 1/2 dt V below where it is a velocity)
+  // Coupling: the embedded particles moved by emb_du_ before this step, against f^n now.
+  double we = 0;
+  for (std::size_t p = 0; past && p < embedded_sites_.size(); ++p)
+    for (int d = 0; d < 3; ++d) we -= f_[d][embedded_sites_[p]] * emb_du_[3 * p + d];
+  // Bond forces on the prescribed components (their motion's work, in integrate()).
+  for (std::size_t i = 0; i < prescribed_.size(); ++i)
+    for (int d = 0; d < 3; ++d) prescribed_f_[3 * i + d] = f_[d][prescribed_[i].site];
   for (const auto& b : body_)
     for (int d = 0; d < 3; ++d) f_[d][b.site] += b.value[d];
-  if (external_forces) external_forces(f_);
-  integrate(n, dt, adr_global);
+  const Row* rows = rows_.data();
+  const int nrows = static_cast<int>(rows_.size());
+  const std::uint8_t* fm = free_mask_.data();
+  double* row_w = row_w_.data();
+  double impulse = 0;  // sum f_ext^2 / mass density
+  // External force densities f_ext = f - fb on the free components, dotted with v (rows).
+  auto externalPower = [&]() {
+    double w = 0;
+#pragma omp parallel for schedule(static)
+    for (int r = 0; r < nrows; ++r) {
+      double s = 0;
+      for (std::uint32_t i = 0; i < rows[r].length; ++i) {
+        const std::size_t g = rows[r].start + i;
+        for (int d = 0; d < 3; ++d)
+          if (fm[g] & (1u << d)) s += fb_[d][g] * v_[d][g];
+      }
+      row_w[r] = s;
+    }
+    for (int r = 0; r < nrows; ++r) w += row_w[r];
+    return w;
+  };
+  auto bodyPower = [&]() {
+    double w = 0;
+    for (const auto& b : body_)
+      for (int d = 0; d < 3; ++d)
+        if (fm[b.site] & (1u << d)) w += b.value[d] * v_[d][b.site];
+    return w;
+  };
+  if (external_forces) {
+    for (int d = 0; d < 3; ++d)
+      if (fb_[d].size() != sites_) fb_[d].assign(sites_, 0.0);
+    for (const auto& row : rows_)
+      for (int d = 0; d < 3; ++d)
+        std::copy(f_[d].begin() + row.start, f_[d].begin() + row.start + row.length, fb_[d].begin() + row.start);
+    external_forces(f_);
+    // fb_ <- f_ext (rows), and sum |f_ext|^2 / mass density on the free components.
+    const double* lam = cfg_.adr ? lambda_.data() : nullptr;
+    const double rho = cfg_.density;
+#pragma omp parallel for schedule(static)
+    for (int r = 0; r < nrows; ++r) {
+      double q = 0;
+      for (std::uint32_t i = 0; i < rows[r].length; ++i) {
+        const std::size_t g = rows[r].start + i;
+        for (int d = 0; d < 3; ++d) {
+          const double fe = f_[d][g] - fb_[d][g];
+          fb_[d][g] = fe;
+          if (fm[g] & (1u << d)) q += fe * fe / (lam ? lam[g] : rho);
+        }
+      }
+      row_w[r] = q;
+    }
+    for (int r = 0; r < nrows; ++r) impulse += row_w[r];
+    if (past) wa += externalPower();
+  }
+  for (const auto& b : body_)
+    for (int d = 0; d < 3; ++d)
+      if (fm[b.site] & (1u << d)) impulse += b.value[d] * b.value[d] / (cfg_.adr ? lambda_[b.site] : cfg_.density);
+  sums_.impulse = 0.5 * dt * dt * impulse * volume_;
+  if (past) wa += bodyPower();
+  integrate(n, dt, adr_global);  // + the prescribed components' work (bc_work_a_, bc_work_b_)
+  double wb = bodyPower();
+  if (external_forces) wb += externalPower();
+  sums_.work = pending_work_ + 0.5 * (wa * dt + we) * volume_ + bc_work_a_;
+  pending_work_ = 0.5 * wb * dt * volume_ + bc_work_b_;
 }
 
 void Model::integrate(std::uint64_t n, double dt, const double* adr_global) {
@@ -179,6 +256,7 @@ void Model::integrate(std::uint64_t n, double dt, const double* adr_global) {
     double k = 0;
     for (int r = 0; r < nrows; ++r) k += row_k[r];
     sums_.kinetic = 0.5 * cfg_.density * volume_ * k;
+    sums_.kinetic_mass = sums_.kinetic;
   } else {
     // Adaptive dynamic relaxation (Kilic & Madenci 2010): damping c_n = 2 sqrt(num/den) from
     // the Rayleigh-quotient sums of the previous step (global over modules when given).
@@ -195,12 +273,13 @@ void Model::integrate(std::uint64_t n, double dt, const double* adr_global) {
     double* __restrict pz = fprev_[2].data();
     double* row_num = row_num_.data();
     double* row_den = row_den_.data();
+    double* row_w = row_w_.data();
 #pragma omp parallel for schedule(static)
     for (int r = 0; r < nrows; ++r) {
       const std::size_t g0 = rows[r].start;
       const int len = static_cast<int>(rows[r].length);
-      double sn = 0, sd = 0, k = 0;
-#pragma omp simd reduction(+ : sn, sd, k)
+      double sn = 0, sd = 0, k = 0, km = 0;
+#pragma omp simd reduction(+ : sn, sd, k, km)
       for (int i = 0; i < len; ++i) {
         const std::size_t g = g0 + i;
         const unsigned m = fm[g];
@@ -220,30 +299,43 @@ void Model::integrate(std::uint64_t n, double dt, const double* adr_global) {
           pp[d][g] = a;
           const double vn = a1 * vo + a2 * a;
           k += vn * vn;
+          km += lam[g] * vn * vn;
           vv[d][g] = vn;
           uu[d][g] = uo + dt * vn;
         }
       }
-      row_num[r] = sn; row_den[r] = sd; row_k[r] = k;
+      row_num[r] = sn; row_den[r] = sd; row_k[r] = k; row_w[r] = km;
     }
-    double sn = 0, sd = 0, k = 0;
-    for (int r = 0; r < nrows; ++r) { sn += row_num_[r]; sd += row_den_[r]; k += row_k_[r]; }
+    double sn = 0, sd = 0, k = 0, km = 0;
+    for (int r = 0; r < nrows; ++r) { sn += row_num_[r]; sd += row_den_[r]; k += row_k_[r]; km += row_w_[r]; }
     sums_.adr_num = sn; sums_.adr_den = sd;
     adr_prev_num_ = sn; adr_prev_den_ = sd; adr_have_prev_ = true;
     sums_.kinetic = 0.5 * cfg_.density * volume_ * k;  // fictitious, for monitoring
+    sums_.kinetic_mass = 0.5 * volume_ * km;
   }
 
-  // Prescribed components at t_{n+1} = (n+1) dt (never accumulated).
+  // Prescribed components at t_{n+1} = (n+1) dt (never accumulated); their motion does the
+  // work -f_bond . du V on the body.
   const double t1 = static_cast<double>(n + 1) * dt;
-  for (const auto& p : prescribed_)
+  double wpa = 0, wpb = 0;
+  for (std::size_t i = 0; i < prescribed_.size(); ++i) {
+    const auto& p = prescribed_[i];
     for (int d = 0; d < 3; ++d) {
       if (!(p.mask & (1u << d))) continue;
+      const double u0 = u_[d][p.site];
       switch (p.type) {
         case BcType::Fixed: u_[d][p.site] = 0; v_[d][p.site] = 0; break;
         case BcType::Displacement: u_[d][p.site] = p.value[d]; v_[d][p.site] = 0; break;
         case BcType::Velocity: u_[d][p.site] = p.value[d] * t1; v_[d][p.site] = p.value[d]; break;
       }
+      const double du = u_[d][p.site] - u0;
+      wpa -= prescribed_f_[3 * i + d] * prescribed_du_[3 * i + d];  // [t_{n-1}, t_n], f^n half
+      wpb -= prescribed_f_[3 * i + d] * du;                         // [t_n, t_{n+1}], f^n half
+      prescribed_du_[3 * i + d] = du;
     }
+  }
+  bc_work_a_ = 0.5 * wpa * volume_;
+  bc_work_b_ = 0.5 * wpb * volume_;
   first_step_ = false;
 }
 

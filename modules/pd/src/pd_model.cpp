@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
+
+#include "floe/checkpoint.hpp"
 
 namespace floe::pd {
 
@@ -261,6 +264,12 @@ void Model::build(const Config& cfg) {
   row_num_.assign(rows_.size(), 0.0);
   row_den_.assign(rows_.size(), 0.0);
   row_broken_.assign(rows_.size(), 0);
+  row_w_.assign(rows_.size(), 0.0);
+  prescribed_f_.assign(3 * prescribed_.size(), 0.0);
+  prescribed_du_.assign(3 * prescribed_.size(), 0.0);
+  emb_du_.assign(3 * embedded_sites_.size(), 0.0);
+  for (int d = 0; d < 3; ++d) fb_[d].clear();
+  pending_work_ = bc_work_a_ = bc_work_b_ = 0;
   initial_intact_ = intactBonds();
   first_step_ = true;
   adr_have_prev_ = false;
@@ -371,18 +380,30 @@ bool Model::crossesPrecrack(const std::array<double, 3>& a, const std::array<dou
   return false;
 }
 
+double Model::bondFactor(std::size_t g, int k) const {
+  if (gcorr_[0].empty()) return 1.0;
+  const std::size_t j = g + off_[k];
+  double G = 0;
+  for (int d = 0; d < 3; ++d) G += half_n2_[d][k] * (gcorr_[d][g] + gcorr_[d][j]);
+  return G;
+}
+
+Model::BondGeometry Model::bondGeometry(std::size_t g, int k) const {
+  const std::size_t j = g + off_[k];
+  BondGeometry b;
+  double e[3];
+  for (int d = 0; d < 3; ++d) { e[d] = u_[d][j] - u_[d][g]; b.p[d] = xi_[d][k] + e[d]; }
+  b.L = len_[k];
+  b.num = e[0] * (2 * xi_[0][k] + e[0]) + e[1] * (2 * xi_[1][k] + e[1]) + e[2] * (2 * xi_[2][k] + e[2]);
+  b.r = std::sqrt(b.p[0] * b.p[0] + b.p[1] * b.p[1] + b.p[2] * b.p[2]);
+  b.G = bondFactor(g, k);
+  return b;
+}
+
 double Model::bondStiffnessSum(std::size_t g) const {
   double s = 0;
-  for (int k = 0; k < stencilSize(); ++k) {
-    if (!(bits_[static_cast<std::size_t>(k >> 6) * sites_ + g] >> (k & 63) & 1)) continue;
-    double G = 1.0;
-    if (!gcorr_[0].empty()) {
-      const std::size_t j = g + off_[k];
-      G = 0;
-      for (int d = 0; d < 3; ++d) G += half_n2_[d][k] * (gcorr_[d][g] + gcorr_[d][j]);
-    }
-    s += coef_[k] * G;  // c G beta V / |xi|
-  }
+  for (int k = 0; k < stencilSize(); ++k)
+    if (bondIntact(g, k)) s += coef_[k] * bondFactor(g, k);  // c G beta V / |xi|
   return s;
 }
 
@@ -442,20 +463,10 @@ std::vector<double> Model::damageField() const {
 double Model::strainEnergyDensity(std::size_t g) const {
   double W = 0;
   for (int k = 0; k < stencilSize(); ++k) {
-    if (!(bits_[static_cast<std::size_t>(k >> 6) * sites_ + g] >> (k & 63) & 1)) continue;
-    const std::size_t j = g + off_[k];
-    double e[3], p[3];
-    for (int d = 0; d < 3; ++d) { e[d] = u_[d][j] - u_[d][g]; p[d] = xi_[d][k] + e[d]; }
-    const double L = len_[k];
-    const double num = e[0] * (2 * xi_[0][k] + e[0]) + e[1] * (2 * xi_[1][k] + e[1]) + e[2] * (2 * xi_[2][k] + e[2]);
-    const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-    const double s = num / (L * (r + L));  // eq. 3 without cancellation
-    double G = 1.0;
-    if (!gcorr_[0].empty()) {
-      G = 0;
-      for (int d = 0; d < 3; ++d) G += half_n2_[d][k] * (gcorr_[d][g] + gcorr_[d][j]);
-    }
-    W += 0.25 * c_ * G * beta_[k] * volume_ * s * s * L;  // 1/2 sum_j (1/2 c s^2 |xi|) V_j
+    if (!bondIntact(g, k)) continue;
+    const BondGeometry b = bondGeometry(g, k);
+    const double s = b.stretch();
+    W += 0.25 * c_ * b.G * beta_[k] * volume_ * s * s * b.L;  // 1/2 sum_j (1/2 c s^2 |xi|) V_j
   }
   return W;
 }
@@ -467,20 +478,10 @@ double Model::sectionForce(int axis, double coordinate) const {
     if (!(x[axis] < coordinate)) continue;
     for (int k = 0; k < stencilSize(); ++k) {
       if (!(x[axis] + xi_[axis][k] > coordinate)) continue;
-      if (!(bits_[static_cast<std::size_t>(k >> 6) * sites_ + g] >> (k & 63) & 1)) continue;
-      const std::size_t j = g + off_[k];
-      double e[3], p[3];
-      for (int d = 0; d < 3; ++d) { e[d] = u_[d][j] - u_[d][g]; p[d] = xi_[d][k] + e[d]; }
-      const double L = len_[k];
-      const double num = e[0] * (2 * xi_[0][k] + e[0]) + e[1] * (2 * xi_[1][k] + e[1]) + e[2] * (2 * xi_[2][k] + e[2]);
-      const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-      double G = 1.0;
-      if (!gcorr_[0].empty()) {
-        G = 0;
-        for (int d = 0; d < 3; ++d) G += half_n2_[d][k] * (gcorr_[d][g] + gcorr_[d][j]);
-      }
+      if (!bondIntact(g, k)) continue;
+      const BondGeometry b = bondGeometry(g, k);
       // Force on the low-side particle from j (eq. 2), times V_i: tension pulls it toward +axis.
-      F += coef_[k] * G * num / (r * (r + L)) * p[axis] * volume_;
+      F += coef_[k] * b.G * b.num / (b.r * (b.r + b.L)) * b.p[axis] * volume_;
     }
   }
   return F;
@@ -494,8 +495,132 @@ double Model::strainEnergy() {
 }
 
 void Model::setEmbeddedDisplacement(const double* values) {
+  // Work of the coupling: the embedded particles move by du against the bond force density f
+  // (the real particles' pull on them), -f . du V; here the half with f of the last step, the
+  // other half with the next step's f (Model::step).
+  double w = 0;
   for (std::size_t p = 0; p < embedded_sites_.size(); ++p)
-    for (int d = 0; d < 3; ++d) u_[d][embedded_sites_[p]] = d < dim_ ? values[3 * p + d] : 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const std::uint32_t g = embedded_sites_[p];
+      const double nu = d < dim_ ? values[3 * p + d] : 0.0;
+      const double du = nu - u_[d][g];
+      w -= f_[d][g] * du;
+      emb_du_[3 * p + d] = du;
+      u_[d][g] = nu;
+    }
+  pending_work_ += 0.5 * w * volume_;
+}
+
+double Model::currentEnergy() const {
+  double k = 0, e = 0;
+  for (std::size_t g : particle_sites_) {
+    for (int d = 0; d < 3; ++d) {
+      const double v = v_[d][g];
+      if (cfg_.adr) k += (free_mask_[g] & (1u << d)) ? lambda_[g] * v * v : 0.0;
+      else k += cfg_.density * v * v;
+    }
+    e += strainEnergyDensity(g);
+  }
+  return 0.5 * volume_ * k + e * volume_;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Restart.
+std::vector<std::int64_t> Model::latticeDescriptor() const {
+  return {dim_, np_[0], np_[1], np_[2], imin_[0], imin_[1], imin_[2], static_cast<std::int64_t>(n_particles_),
+          static_cast<std::int64_t>(embedded_sites_.size()), stencilSize(), static_cast<std::int64_t>(prescribed_.size()),
+          cfg_.adr ? 1 : 0};
+}
+
+void Model::saveState(floe::CheckpointWriter& w) const {
+  w.put("pd_lattice", latticeDescriptor());
+  const double geo[3] = {dx_, delta_, dt_};
+  w.put("pd_geometry", geo);
+  static const char* axis[3] = {"x", "y", "z"};
+  for (int d = 0; d < 3; ++d) {
+    w.put(std::string("pd_u_") + axis[d], u_[d]);
+    w.put(std::string("pd_v_") + axis[d], v_[d]);
+    w.put(std::string("pd_f_") + axis[d], f_[d]);
+    if (cfg_.adr) w.put(std::string("pd_adr_fprev_") + axis[d], fprev_[d]);
+  }
+  // The bond bits (uint64 words, stored as their int64 bit patterns).
+  w.put("pd_work_prescribed_du", prescribed_du_);
+  w.put("pd_work_embedded_du", emb_du_);
+  w.put("pd_bonds", std::span<const std::int64_t>(reinterpret_cast<const std::int64_t*>(bits_.data()), bits_.size()));
+  const double state[] = {adr_c_,
+                          adr_prev_num_,
+                          adr_prev_den_,
+                          adr_have_prev_ ? 1.0 : 0.0,
+                          first_step_ ? 1.0 : 0.0,
+                          pending_work_,
+                          sums_.kinetic,
+                          sums_.strain,
+                          sums_.kinetic_mass,
+                          sums_.work,
+                          sums_.adr_num,
+                          sums_.adr_den,
+                          sums_.boundary_force[0],
+                          sums_.boundary_force[1],
+                          sums_.boundary_force[2],
+                          static_cast<double>(sums_.broken),
+                          sums_.impulse,
+                          bc_work_a_,
+                          bc_work_b_};
+  w.put("pd_state", state);
+}
+
+void Model::restoreState(const floe::CheckpointReader& r, const std::string& path) {
+  const auto lat = r.ints("pd_lattice");
+  const auto mine = latticeDescriptor();
+  const auto geo = r.doubles("pd_geometry");
+  auto describe = [](const std::vector<std::int64_t>& l, double dx) {
+    char buf[256];
+    if (l.size() < 12) return std::string("an unknown lattice");
+    std::snprintf(buf, sizeof buf, "a %lldD lattice of %lld x %lld x %lld sites with %lld particles (%lld embedded), %lld "
+                  "stencil offsets, %lld prescribed components, solver %s, dx = %.6g m",
+                  (long long)l[0], (long long)l[1], (long long)l[2], (long long)l[3], (long long)l[7], (long long)l[8],
+                  (long long)l[9], (long long)l[10], l[11] ? "adr" : "explicit", dx);
+    return std::string(buf);
+  };
+  if (lat != mine || geo.size() != 3 || geo[0] != dx_ || geo[1] != delta_)
+    throw std::runtime_error("pd: checkpoint " + path + " does not fit this model: it holds " +
+                             describe(lat, geo.empty() ? 0.0 : geo[0]) + "; this scene has " + describe(mine, dx_) +
+                             " (another resolution or geometry): restart with the scene that wrote it");
+  if (geo[2] != dt_) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "pd: checkpoint %s was written with dt = %.17g s, this run has dt = %.17g s: restart "
+                  "with the same time step", path.c_str(), geo[2], dt_);
+    throw std::runtime_error(buf);
+  }
+  static const char* axis[3] = {"x", "y", "z"};
+  for (int d = 0; d < 3; ++d) {
+    r.get(std::string("pd_u_") + axis[d], u_[d]);
+    r.get(std::string("pd_v_") + axis[d], v_[d]);
+    r.get(std::string("pd_f_") + axis[d], f_[d]);
+    if (cfg_.adr) r.get(std::string("pd_adr_fprev_") + axis[d], fprev_[d]);
+  }
+  r.get("pd_work_prescribed_du", prescribed_du_);
+  r.get("pd_work_embedded_du", emb_du_);
+  r.get("pd_bonds", std::span<std::int64_t>(reinterpret_cast<std::int64_t*>(bits_.data()), bits_.size()));
+  double state[19];
+  r.get("pd_state", state);
+  adr_c_ = state[0];
+  adr_prev_num_ = state[1];
+  adr_prev_den_ = state[2];
+  adr_have_prev_ = state[3] != 0;
+  first_step_ = state[4] != 0;
+  pending_work_ = state[5];
+  sums_.kinetic = state[6];
+  sums_.strain = state[7];
+  sums_.kinetic_mass = state[8];
+  sums_.work = state[9];
+  sums_.adr_num = state[10];
+  sums_.adr_den = state[11];
+  sums_.boundary_force = {state[12], state[13], state[14]};
+  sums_.broken = static_cast<std::int64_t>(state[15]);
+  sums_.impulse = state[16];
+  bc_work_a_ = state[17];
+  bc_work_b_ = state[18];
 }
 
 void Model::embeddedForce(double* values) const {

@@ -20,6 +20,11 @@
 #include <string>
 #include <vector>
 
+namespace floe {
+class CheckpointWriter;
+class CheckpointReader;
+}  // namespace floe
+
 namespace floe::pd {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -92,6 +97,18 @@ double criticalStretchFromKIC(int dimension, double KIC, double E, double delta)
 
 struct StepSums {
   double kinetic = 0, strain = 0;
+  // Kinetic energy of the integrated mass: = kinetic (physical density); ADR: with the fictitious
+  // density lambda, the mass the damped iteration actually moves (energy-balance guard).
+  double kinetic_mass = 0;
+  // Work [J] done on the particles in this step by every force that is not a bond force: body
+  // forces, external_forces (contact, water), the prescribed boundary motion (-f_bond . du on the
+  // prescribed components) and the embedded (coupling) particles' motion (-f_bond . du), over
+  // [t_{n-1}, t_n] (trapezoidal: consistent with the kinetic and strain energy at t_n).
+  double work = 0;
+  // Kinetic energy the non-bond forces of this step alone would give the particles at rest,
+  // 1/2 dt^2 sum |f_ext V|^2 / m [J]: the energy at t_n already holds half of step n's kick,
+  // before any work is counted for it (the guard's floor for a sudden load, e.g. a first contact).
+  double impulse = 0;
   double adr_num = 0, adr_den = 0;
   std::array<double, 3> boundary_force{0, 0, 0};
   std::int64_t broken = 0;  // directed bonds broken in this step
@@ -129,6 +146,18 @@ class Model {
   std::function<void(std::array<std::vector<double>, 3>& f)> external_forces;
   // Damping coefficient used by the last ADR step.
   double adrDamping() const { return adr_c_; }
+  // Kinetic energy of the integrated mass (as StepSums::kinetic_mass) + strain energy at the
+  // current u and v [J], without touching the bonds (the guard's initial energy E0).
+  double currentEnergy() const;
+  // Work already done toward the coming interval [t_n, t_{n+1}] (the f^n half of the
+  // trapezoid, StepSums::work) [J].
+  double pendingWork() const { return pending_work_; }
+
+  // ---- restart: every array and counter that changes after initialize() (bitwise). restore
+  // needs a model built from the same scene and initialized with the same dt; a checkpoint of
+  // another lattice is refused naming both.
+  void saveState(floe::CheckpointWriter& w) const;
+  void restoreState(const floe::CheckpointReader& r, const std::string& path);
 
   // ---- fields on sites (padded lattice)
   double* ux() { return u_[0].data(); }
@@ -162,6 +191,22 @@ class Model {
   void integrate(std::uint64_t n, double dt, const double* adr_global);
   bool crossesPrecrack(const std::array<double, 3>& a, const std::array<double, 3>& b) const;
   double bondStiffnessSum(std::size_t g) const;
+  bool bondIntact(std::size_t g, int k) const {
+    return bits_[static_cast<std::size_t>(k >> 6) * sites_ + g] >> (k & 63) & 1;
+  }
+  // Surface-correction factor G of bond k of site g (1 without correction).
+  double bondFactor(std::size_t g, int k) const;
+  // Deformed bond k of site g at the current u (the kernel's arithmetic, outside the time loop).
+  struct BondGeometry {
+    double p[3];  // xi + eta
+    double num;   // |xi + eta|^2 - |xi|^2 = eta . (2 xi + eta)
+    double r;     // |xi + eta|
+    double L;     // |xi|
+    double G;     // correction factor
+    double stretch() const { return num / (L * (r + L)); }  // eq. 3 without cancellation
+  };
+  BondGeometry bondGeometry(std::size_t g, int k) const;
+  std::vector<std::int64_t> latticeDescriptor() const;
   void matchMoments();  // sum_k c G beta V / |xi| over intact bonds
 
   Config cfg_;
@@ -201,6 +246,16 @@ class Model {
   bool adr_have_prev_ = false;
   std::vector<double> lambda_;                   // fictitious density per site
   std::array<std::vector<double>, 3> fprev_;     // F^{n-1} / lambda
+
+  // Energy-balance work (StepSums::work): bond forces on the prescribed components before the
+  // body and external forces are added; f after the body forces (external work = f - fb_ on
+  // free components, rows only, allocated when external_forces is set); coupling work of the
+  // embedded particles' last move.
+  std::vector<double> prescribed_f_, prescribed_du_;  // f^n, u^{n+1} - u^n per prescribed entry
+  std::array<std::vector<double>, 3> fb_;              // rows: f_ext of this step
+  std::vector<double> emb_du_;                         // last move of the embedded particles
+  double pending_work_ = 0, bc_work_a_ = 0, bc_work_b_ = 0;
+  std::vector<double> row_w_;
 
   // Per-row partial sums (deterministic reductions).
   std::vector<double> row_e_, row_k_, row_num_, row_den_;

@@ -1,5 +1,7 @@
 #include "pd_module.hpp"
 
+#include "floe/checkpoint.hpp"
+
 #include <omp.h>
 #include <unistd.h>
 
@@ -315,6 +317,14 @@ void PdModule::initialize(double dt) {
                              std::to_string(ship_.stableTimeStep(model_)) + " s (contact.csh_factor too large?)");
   stable_dt_ = stableTimeStep();
   model_.initialize(dt);
+  // Energy-balance guard: initial energy, and an absolute floor (the elastic energy of the whole
+  // body at a uniform strain of 1e-9, far below anything a run resolves) for a run at rest.
+  guard_.e0 = model_.currentEnergy();
+  guard_.work = guard_.work_abs = 0;
+  {
+    std::size_t real = model_.particleCount() - model_.embeddedSites().size();
+    guard_.floor = 0.5 * cfg_.youngs_modulus * 1e-18 * static_cast<double>(real) * model_.particleVolume();
+  }
   // Residual: free components of the real (not embedded) particles; load norm ||b V||.
   const auto& sites = model_.particleSites();
   std::vector<std::uint8_t> emb(model_.siteCount(), 0);
@@ -399,14 +409,16 @@ void PdModule::advance(const floe::StepInfo& step) {
 
 // Stability guards, every step. Cheap: the kinetic energy is a reduction over every particle's
 // velocity computed anyway, so a NaN or Inf anywhere in the state shows in it (and in the strain
-// energy when computed); only then are the particles scanned for the first bad one. The energy
-// monitor compares K + W at the ends of windows of guard.window steps and stops the run when it
-// grew by more than guard.energy_growth in two windows in a row (exponential growth; physical
-// loading from rest grows polynomially and does not trip it).
+// energy when computed); only then are the particles scanned for the first bad one.
+// Energy balance: bond breaking and ADR damping only dissipate, so a stable run never holds
+// more than E0 + W (initial energy + work of the non-bond forces, StepSums::work); the run stops
+// when E = K + U exceeds guard.energy_growth x (E0 + max(W, 0)) + work_floor x W_abs + floor.
+// U is the strain energy when `energy: true`; with `energy: false` it is not computed and the
+// bound is checked on K alone (K <= E: the same bound holds, and an instability grows K as fast).
 void PdModule::checkGuards(const floe::StepInfo& step) {
   const auto& s = model_.sums();
   const double e = s.kinetic + (cfg_.energy ? s.strain : 0.0);
-  char buf[512];
+  char buf[1024];
   if (!std::isfinite(e)) {
     const auto& sites = model_.particleSites();
     const auto& u = model_.displacement();
@@ -425,14 +437,24 @@ void PdModule::checkGuards(const floe::StepInfo& step) {
                     u[2][g], v[0][g], v[1][g], v[2][g], step.dt, stable_dt_);
       throw std::runtime_error(buf);
     }
-    // The state is finite but its energy overflows: name the fastest particle.
+  }
+  auto fastest = [&](double& vmax) {
+    const auto& sites = model_.particleSites();
+    const auto& v = model_.velocity();
     std::size_t worst = 0;
-    double vmax = -1;
+    vmax = -1;
     for (std::size_t p = 0; p < sites.size(); ++p) {
       const std::uint32_t g = sites[p];
-      const double w = std::abs(v[0][g]) + std::abs(v[1][g]) + std::abs(v[2][g]);
+      const double w = std::sqrt(v[0][g] * v[0][g] + v[1][g] * v[1][g] + v[2][g] * v[2][g]);
       if (w > vmax) { vmax = w; worst = p; }
     }
+    return worst;
+  };
+  if (!std::isfinite(e)) {
+    // The state is finite but its energy overflows: name the fastest particle.
+    double vmax = 0;
+    const std::size_t worst = fastest(vmax);
+    const auto& sites = model_.particleSites();
     const auto x = sites.empty() ? std::array<double, 3>{0, 0, 0} : model_.position(sites[worst]);
     std::snprintf(buf, sizeof buf,
                   "pd: non-finite energy at step %llu (kinetic %g J, strain %g J); fastest particle %zu at (%.6g, "
@@ -440,22 +462,36 @@ void PdModule::checkGuards(const floe::StepInfo& step) {
                   static_cast<unsigned long long>(step.step), s.kinetic, s.strain, worst, x[0], x[1], x[2], vmax);
     throw std::runtime_error(buf);
   }
+  guard_.work += s.work;
+  guard_.work_abs += std::abs(s.work);
   if ((step.step + 1) % static_cast<std::uint64_t>(guard_.window) != 0) return;
-  if (guard_.have_prev && guard_.prev_energy > 0 && e > guard_.energy_growth * guard_.prev_energy) {
-    if (++guard_.growing >= 2) {
-      std::snprintf(buf, sizeof buf,
-                    "pd: energy grew from %.4g J to %.4g J in %d steps (more than guard.energy_growth = %g per %d "
-                    "steps, twice in a row) at step %llu: the run went unstable; dt %.6g s vs stable dt %.6g s: dt "
-                    "above the stable limit?",
-                    guard_.prev_energy, e, guard_.window, guard_.energy_growth, guard_.window,
-                    static_cast<unsigned long long>(step.step), step.dt, stable_dt_);
-      throw std::runtime_error(buf);
-    }
-  } else {
-    guard_.growing = 0;
-  }
-  guard_.prev_energy = e;
-  guard_.have_prev = true;
+  const double E = s.kinetic_mass + (cfg_.energy ? s.strain : 0.0);
+  // Leapfrog: K and U at t_n, the work up to t_n. ADR reports K at t_{n+1/2}: the work up to
+  // t_{n+1/2} (+ the f^n half of the coming interval).
+  const double work = guard_.work + (cfg_.adr ? model_.pendingWork() : 0.0);
+  const double supplied = guard_.e0 + std::max(work, 0.0);
+  const double floor = GuardOptions::work_floor * guard_.work_abs + s.impulse + guard_.floor;
+  const double bound = guard_.energy_growth * supplied + floor;
+  if (!(E > bound)) return;
+  double vmax = 0;
+  const std::size_t worst = fastest(vmax);
+  const auto& sites = model_.particleSites();
+  const auto x = sites.empty() ? std::array<double, 3>{0, 0, 0} : model_.position(sites[worst]);
+  std::string hint = "dt above the stable limit?";
+  if (ship_.contactPairs() > 0)
+    hint += " Hull contact is active (" + std::to_string(ship_.contactPairs()) +
+            " pairs): contact stiffness (contact.csh_factor) too high for dt?";
+  if (!model_.embeddedSites().empty()) hint += " Or the coupled module's embedded.displacement unstable?";
+  std::snprintf(buf, sizeof buf,
+                "pd: energy balance violated at step %llu (t = %.6g s): %s %.4g J exceeds guard.energy_growth = %g x "
+                "(initial energy %.4g J + work of loads, contact, water, boundaries and coupling %.4g J) + %.3g J: "
+                "the run creates energy; fastest particle %zu at (%.6g, %.6g, %.6g) m, |v| = %.4g m/s; dt %.6g s vs "
+                "stable dt %.6g s: %s",
+                static_cast<unsigned long long>(step.step), step.time,
+                cfg_.energy ? "kinetic + elastic energy" : "kinetic energy (energy: false)", E, guard_.energy_growth,
+                guard_.e0, std::max(work, 0.0), floor, worst,
+                x[0], x[1], x[2], vmax, step.dt, stable_dt_, hint.c_str());
+  throw std::runtime_error(buf);
 }
 
 void PdModule::writeData(const std::string& mesh, const std::string& field, std::span<double> values) {
@@ -502,6 +538,10 @@ void PdModule::scalars(floe::Scalars& out) const {
 
 void PdModule::writeOutput(const floe::OutputRequest& request) {
   const auto& sites = model_.particleSites();
+  if (!writer_.isOpen() && !resume_fields_.empty()) {
+    writer_.resume(request.dir, request.name, resume_fields_);
+    resume_fields_.clear();
+  }
   if (!writer_.isOpen()) {
     writer_.open(request.dir, request.name);
     out_points_.resize(3 * sites.size());
@@ -545,6 +585,33 @@ std::map<std::string, double> PdModule::summary() const {
           {"max_damage", maxd},
           {"particles", static_cast<double>(model_.particleCount())}});
   return r;
+}
+
+// Checkpoint: the model's state (u, v, f, bonds, ADR), the ship-ice state (hull, reactions,
+// diagnostics), the guard's energy balance, the step counter and the field writer.
+void PdModule::saveCheckpoint(const std::string& path) const {
+  floe::CheckpointWriter w(path, "floe-pd");
+  model_.saveState(w);
+  ship_.saveState(w);
+  const double state[] = {dt_, static_cast<double>(steps_), guard_.e0, guard_.work, guard_.work_abs, guard_.floor};
+  w.put("module_state", state);
+  w.putText("fields", writer_.snapshot());
+  w.commit();
+}
+
+void PdModule::restoreCheckpoint(const std::string& path) {
+  floe::CheckpointReader r(path, "floe-pd");
+  model_.restoreState(r, path);
+  ship_.restoreState(r);
+  double state[6];
+  r.get("module_state", state);
+  if (state[0] != dt_) throw std::runtime_error("pd: checkpoint " + path + " was written with another dt");
+  steps_ = static_cast<std::uint64_t>(state[1]);
+  guard_.e0 = state[2];
+  guard_.work = state[3];
+  guard_.work_abs = state[4];
+  guard_.floor = state[5];
+  resume_fields_ = r.text("fields");
 }
 
 std::map<std::string, double> PdModule::finalize() {

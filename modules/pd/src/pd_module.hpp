@@ -22,13 +22,16 @@ struct CrackTipOptions {
   double threshold = 0.35;  // damage threshold
 };
 
-// Stability guards (scene keys guard.energy_growth, guard.window).
+// Stability guards (scene keys guard.energy_growth, guard.window; docs/pd.md). Energy balance:
+// the run stops when the kinetic + elastic energy exceeds
+//   energy_growth x (E0 + max(W, 0)) + work_floor x W_abs + floor
+// (E0: energy after initialize; W: work of every non-bond force on the particles so far; W_abs:
+// the sum of |W| per step), checked every `window` steps.
 struct GuardOptions {
-  double energy_growth = 10.0;  // K + W may grow at most this factor per window (twice in a row)
-  int window = 10;              // steps
-  double prev_energy = 0;
-  bool have_prev = false;
-  int growing = 0;
+  double energy_growth = 2.0;
+  int window = 1;
+  static constexpr double work_floor = 0.05;
+  double e0 = 0, work = 0, work_abs = 0, floor = 0;  // state (checkpointed)
 };
 
 // Probe (coupled beam): mean displacement component of the particles in a box, optionally
@@ -56,6 +59,8 @@ class PdModule : public floe::Module {
   void scalars(floe::Scalars& out) const override;
   void writeOutput(const floe::OutputRequest& request) override;
   std::map<std::string, double> finalize() override;
+  void saveCheckpoint(const std::string& path) const override;
+  void restoreCheckpoint(const std::string& path) override;
 
   Model& model() { return model_; }
   const Config& config() const { return cfg_; }
@@ -79,6 +84,7 @@ class PdModule : public floe::Module {
   double dt_ = 0;
   std::uint64_t steps_ = 0;
   floe::FieldSeriesWriter writer_;
+  std::string resume_fields_;  // writer snapshot from a checkpoint, resumed at the next writeOutput
   std::vector<double> out_points_, out_buf_;
 };
 
