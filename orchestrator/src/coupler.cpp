@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -19,11 +20,13 @@
 #include <thread>
 
 #include "floe/channel.hpp"
+#include "floe/checkpoint.hpp"
 #include "floe/json.hpp"
 #include "floe/module.hpp"
 #include "mapping.hpp"
 #include "process.hpp"
 #include "results.hpp"
+#include "traffic.hpp"
 
 namespace floe::orch {
 
@@ -83,6 +86,11 @@ struct Link {
   std::string scratch;
   Clock::time_point asked;
   std::uint16_t expect = 0;
+  // --record: the mesh calls made before INITIALIZE ("get M" / "set M" lines) and the meshes
+  // handed over by SET_MESH, in order.
+  std::string mesh_calls, needed;
+  struct SetMesh { std::string name; std::vector<double> points, cells; std::string cell_type; };
+  std::vector<SetMesh> set_meshes;
 
   std::string label() const {
     std::string s = "module '" + spec.name + "' (" + spec.exec;
@@ -109,6 +117,7 @@ class Coupler {
     handshake();
     describe();
     configure();
+    if (!opts_.replay_module.empty()) return replay();
     checkExchanges();
     if (opts_.check_only) {
       teardown("floe check finished");
@@ -144,6 +153,10 @@ class Coupler {
     }
     for (auto& l : links_) l->child.waitExit(l->connected ? 1.0 : 0.0);
     results_.close();
+    if (traffic_.isOpen()) {
+      traffic_.setSteps(static_cast<std::uint64_t>(recorded_steps_));
+      traffic_.close();
+    }
     if (!ipc_dir_.empty()) {
       std::error_code ec;
       std::filesystem::remove_all(ipc_dir_, ec);
@@ -272,6 +285,7 @@ class Coupler {
     router_.bind(endpoint);
     std::set<std::string> bound;
     for (const ModuleSpec& m : scene_.modules) {
+      if (!opts_.replay_module.empty() && m.name != opts_.replay_module) continue;
       auto l = std::make_unique<Link>();
       l->spec = m;
       if (!m.connect.empty()) {
@@ -494,6 +508,8 @@ class Coupler {
       h.name = ex->spec.to.mesh;
       h.text = src.cell_type;
       ask(*ex->dst, Type::SetMesh, h, blocks);
+      ex->dst->mesh_calls += "set " + ex->spec.to.mesh + "\n";
+      ex->dst->set_meshes.push_back({ex->spec.to.mesh, src.points, cells, src.cell_type});
       std::vector<Link*> one{ex->dst};
       await(one, scene_.timeout_s, [](Link&, InMessage&&) {});
     }
@@ -506,6 +522,7 @@ class Coupler {
       Header h;
       h.name = mesh;
       ask(*l, Type::GetMesh, h);
+      l->mesh_calls += "get " + mesh + "\n";
       std::vector<Link*> one{l};
       await(one, scene_.timeout_s, [&](Link& link, InMessage&& m) {
         MeshData d;
@@ -578,9 +595,21 @@ class Coupler {
     std::error_code ec;
     fs::create_directories(opts_.out_dir, ec);
     if (ec) throw RunError("cannot create the output directory " + opts_.out_dir + ": " + ec.message());
-    for (const char* f : {"summary.json", "results.h5", "scene.yaml"}) fs::remove(fs::path(opts_.out_dir) / f, ec);
-    std::ofstream(fs::path(opts_.out_dir) / "scene.yaml") << file_.resolvedYaml();
+    for (const char* f : {"summary.json", "results.h5", "traffic.h5"}) fs::remove(fs::path(opts_.out_dir) / f, ec);
+    if (!opts_.restart) {
+      fs::remove_all(fs::path(opts_.out_dir) / "checkpoints", ec);
+      std::ofstream(fs::path(opts_.out_dir) / "scene.yaml") << file_.resolvedYaml();
+    }
     results_.create((fs::path(opts_.out_dir) / "results.h5").string(), scene_.name, dt_);
+    if (opts_.checkpoint_every > 0 || opts_.restart) results_.keepHistory();
+    if (opts_.record) {
+      traffic_.create((fs::path(opts_.out_dir) / "traffic.h5").string(), scene_.name, dt_);
+      for (auto& l : links_) {
+        traffic_.setText(l->spec.name, "exec", l->spec.exec);
+        traffic_.setText(l->spec.name, "setup", l->mesh_calls);
+        for (const auto& m : l->set_meshes) traffic_.setMesh(l->spec.name, m.name, m.points, m.cells, m.cell_type);
+      }
+    }
   }
 
   // ---------------------------------------------------------------- the time loop
@@ -644,9 +673,15 @@ class Coupler {
       Header h;
       h.dt = dt_;
       h.text = needed[l.get()];
+      l->needed = h.text;
       ask(*l, Type::Initialize, h);
     }
     await(all(), scene_.setup_timeout_s, [this](Link& l, InMessage&& m) { storeReply(l, std::move(m)); });
+    if (traffic_.isOpen())
+      for (auto& l : links_) {
+        traffic_.setText(l->spec.name, "initialize", l->needed);
+        recordOutputs(*l, 0);
+      }
     // Columns of results.h5: every module's scalars, then the global sums.
     std::vector<std::string> cols;
     for (auto& l : links_)
@@ -666,11 +701,32 @@ class Coupler {
     global_values_.assign(global_names_.size(), 0.0);
     global_text_.clear();
     for (const auto& g : global_names_) global_text_ += g + "\n";
+    if (traffic_.isOpen())
+      for (auto& l : links_) traffic_.setText(l->spec.name, "global_text", global_text_);
     results_.columns(cols);
     columns_fixed_ = true;
     if (scene_.stop_when) resolveStopScalar();
     reduceGlobals();
-    record(0);
+    if (!opts_.restart) record(0);
+  }
+
+  // --record: the blocks of a module's last reply, as row `row` of /<instance>/out.
+  void recordOutputs(Link& l, std::uint64_t row) {
+    const InMessage& m = l.current;
+    if (row == 0) traffic_.setText(l.spec.name, "out_text", m.header.text);
+    for (std::size_t i = 0; i < m.header.blocks.size(); ++i)
+      traffic_.append(l.spec.name, "out", m.header.blocks[i].name, static_cast<int>(m.header.blocks[i].components),
+                      m.block(i), row);
+  }
+
+  void recordInputs(Link& l, std::uint64_t row) {
+    std::string order;
+    for (const OutBlock& b : l.out_blocks) {
+      std::span<const double> v = b.buffer ? b.buffer->view() : b.view;
+      traffic_.append(l.spec.name, "in", b.name, static_cast<int>(b.components), v, row);
+      order += b.name + "\n";
+    }
+    if (row == 0) traffic_.setText(l.spec.name, "in_order", order);
   }
 
   // time.stop_when.scalar: one name or a list (the run stops when the largest is below).
@@ -779,10 +835,10 @@ class Coupler {
 
   void loop() {
     initialize();
-    if (scene_.field_interval > 0) output(0, false);
-    loop_start_ = last_progress_ = Clock::now();
-    std::vector<double> gvals;
     long long n = 0;
+    if (opts_.restart) n = restoreCheckpoint();
+    else if (scene_.field_interval > 0) output(0, false);
+    loop_start_ = last_progress_ = Clock::now();
     stopped_by_ = "steps";
     for (; n < steps_; ++n) {
       step_ = n;
@@ -802,9 +858,13 @@ class Coupler {
           h.dt = dt_;
           h.text = global_text_;
           ask(*l, Type::Step, h, l->out_blocks);
+          if (traffic_.isOpen()) recordInputs(*l, static_cast<std::uint64_t>(n));
         }
         await(level, scene_.timeout_s, [this](Link& l, InMessage&& m) { storeReply(l, std::move(m)); });
+        if (traffic_.isOpen())
+          for (Link* l : level) recordOutputs(*l, static_cast<std::uint64_t>(n) + 1);
       }
+      recorded_steps_ = n + 1;
       reduceGlobals();
       long long done = n + 1;
       bool stop = false;
@@ -820,6 +880,8 @@ class Coupler {
       if (done % scene_.output_interval == 0 || done == steps_ || stop) record(done);
       if (scene_.field_interval > 0 && done % scene_.field_interval == 0 && done != steps_ && !stop)
         output(done, false);
+      if (opts_.checkpoint_every > 0 && done % opts_.checkpoint_every == 0 && done != steps_ && !stop)
+        checkpoint(done);
       progress(done, false);
       if (stop) {
         stopped_by_ = "stop_when";
@@ -830,6 +892,314 @@ class Coupler {
     steps_done_ = n;
     step_ = n;
     progress(n, true);
+  }
+
+  // ---------------------------------------------------------------- checkpoints
+  // DIR/checkpoints/step_<n>/: one file per module (its own format, written by the module)
+  // and orchestrator.h5 (the step, the rows of results.h5, the last reply of every module).
+  // DIR/checkpoints/latest names the last complete one; the one before it is kept too.
+  static std::string checkpointName(long long step) { return "step_" + std::to_string(step); }
+
+  void checkpoint(long long step) {
+    namespace fs = std::filesystem;
+    fs::path root = fs::path(opts_.out_dir) / "checkpoints";
+    fs::path dir = root / checkpointName(step);
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+    fs::create_directories(dir, ec);
+    if (ec) throw RunError("cannot create the checkpoint directory " + dir.string() + ": " + ec.message());
+    for (auto& l : links_) {
+      Header h;
+      h.name = (dir / (l->spec.name + ".h5")).string();
+      ask(*l, Type::Checkpoint, h);
+    }
+    await(all(), scene_.setup_timeout_s, [](Link&, InMessage&&) {});
+    CheckpointWriter w((dir / "orchestrator.h5").string(), "floe");
+    w.putText("scene", scene_.name);
+    w.put("step", static_cast<double>(step));
+    w.put("dt", dt_);
+    w.put("output_index", static_cast<double>(output_index_));
+    w.put("checkpoint_every", static_cast<double>(opts_.checkpoint_every));
+    w.put("rows", results_.history());
+    w.put("flushes", results_.flushes());
+    for (auto& l : links_) {
+      const InMessage& m = l->current;
+      std::string p = "link." + l->spec.name + ".";
+      std::string names;
+      std::vector<double> comps;
+      for (std::size_t i = 0; i < m.header.blocks.size(); ++i) {
+        names += m.header.blocks[i].name + "\n";
+        comps.push_back(m.header.blocks[i].components);
+        w.put(p + "block" + std::to_string(i), m.block(i));
+      }
+      w.putText(p + "text", m.header.text);
+      w.putText(p + "blocks", names);
+      w.put(p + "components", comps);
+    }
+    for (std::size_t e = 0; e < exchanges_.size(); ++e) {
+      double v[6] = {exchanges_[e]->sent[0],     exchanges_[e]->sent[1],     exchanges_[e]->sent[2],
+                     exchanges_[e]->received[0], exchanges_[e]->received[1], exchanges_[e]->received[2]};
+      w.put("exchange" + std::to_string(e), std::span<const double>(v, 6));
+    }
+    w.commit();
+    {
+      std::ofstream(root / "latest.tmp") << checkpointName(step) << "\n";
+    }
+    fs::rename(root / "latest.tmp", root / "latest", ec);
+    if (ec) throw RunError("cannot write " + (root / "latest").string() + ": " + ec.message());
+    // Keep this checkpoint and the one before it.
+    if (!last_checkpoint_.empty() && !previous_checkpoint_.empty()) fs::remove_all(root / previous_checkpoint_, ec);
+    previous_checkpoint_ = last_checkpoint_;
+    last_checkpoint_ = checkpointName(step);
+  }
+
+  // --restart: the modules and the orchestrator's state from DIR/checkpoints/latest; returns
+  // the step to continue from.
+  long long restoreCheckpoint() {
+    namespace fs = std::filesystem;
+    fs::path root = fs::path(opts_.out_dir) / "checkpoints";
+    std::string name;
+    std::ifstream(root / "latest") >> name;
+    if (name.empty())
+      throw RunError(opts_.out_dir + " has no checkpoint (" + (root / "latest").string() +
+                     " is missing): run the scene with --checkpoint-every N first");
+    fs::path dir = root / name;
+    std::unique_ptr<CheckpointReader> r;
+    try {
+      r = std::make_unique<CheckpointReader>((dir / "orchestrator.h5").string(), "floe");
+    } catch (const std::exception& e) {
+      throw RunError(std::string("cannot restart: ") + e.what());
+    }
+    if (r->text("scene") != scene_.name)
+      throw RunError("cannot restart: the checkpoint is of scene '" + r->text("scene") + "', not '" + scene_.name + "'");
+    double dt = r->scalar("dt");
+    if (dt != dt_)
+      throw RunError("cannot restart: the checkpoint was made with dt = " + fmtTime(dt) + " s, this run chose " +
+                     fmtTime(dt_) + " s (was the scene changed?)");
+    long long step = static_cast<long long>(r->scalar("step"));
+    if (step > steps_)
+      throw RunError("cannot restart: the checkpoint is at step " + std::to_string(step) + ", after the end (" +
+                     std::to_string(steps_) + " steps)");
+    for (auto& l : links_) {
+      Header h;
+      h.name = (dir / (l->spec.name + ".h5")).string();
+      ask(*l, Type::Restore, h);
+    }
+    step_ = step;
+    await(all(), scene_.setup_timeout_s, [](Link&, InMessage&&) {});
+    for (auto& l : links_) {
+      std::string p = "link." + l->spec.name + ".";
+      if (!r->has(p + "text")) throw RunError("cannot restart: the checkpoint has no state of module '" + l->spec.name + "'");
+      InMessage m;
+      m.peer = l->spec.name;
+      m.header.text = r->text(p + "text");
+      if (m.header.text != l->scalar_text)
+        throw RunError(l->label() + " reports other scalars than when the checkpoint was made");
+      std::istringstream names(r->text(p + "blocks"));
+      std::vector<double> comps = r->doubles(p + "components");
+      std::size_t i = 0;
+      for (std::string b; std::getline(names, b); ++i) {
+        std::vector<double> v = r->doubles(p + "block" + std::to_string(i));
+        wire::Block blk;
+        blk.name = b;
+        blk.components = static_cast<std::uint32_t>(comps.at(i));
+        blk.count = v.size() / blk.components;
+        m.header.blocks.push_back(blk);
+        m.frames.emplace_back(v.data(), v.size() * sizeof(double));
+      }
+      l->current = std::move(m);
+      l->previous = InMessage{};
+    }
+    for (std::size_t e = 0; e < exchanges_.size(); ++e) {
+      std::vector<double> v = r->doubles("exchange" + std::to_string(e));
+      std::copy(v.begin(), v.begin() + 3, exchanges_[e]->sent);
+      std::copy(v.begin() + 3, v.begin() + 6, exchanges_[e]->received);
+    }
+    output_index_ = static_cast<int>(r->scalar("output_index"));
+    if (opts_.checkpoint_every == 0) opts_.checkpoint_every = static_cast<long long>(r->scalar("checkpoint_every"));
+    reduceGlobals();
+    results_.replay(r->doubles("rows"), r->doubles("flushes"));
+    last_checkpoint_ = name;
+    std::fprintf(stderr, "floe: restarted from %s (step %lld, t = %s s)\n", dir.string().c_str(), step,
+                 fmtTime(step * dt_).c_str());
+    return step;
+  }
+
+  // ---------------------------------------------------------------- replay
+  struct Difference {
+    double max_abs = 0, max_rel = 0;
+    long long first_step = -1;  // first step that differs (bitwise, or above the tolerance)
+    std::size_t compared = 0;
+  };
+
+  void compareBlock(const std::string& key, std::span<const double> got, std::span<const double> want, long long step) {
+    Difference& d = differences_[key];
+    if (got.size() != want.size()) {
+      throw RunError("module '" + opts_.replay_module + "' sent " + std::to_string(got.size()) + " values of " + key +
+                     " at step " + std::to_string(step) + "; the recording has " + std::to_string(want.size()));
+    }
+    double scale = 0, diff = 0;
+    bool bitwise = true;
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      scale = std::max(scale, std::abs(want[i]));
+      double e = std::abs(got[i] - want[i]);
+      if (std::isnan(e)) e = std::isnan(got[i]) && std::isnan(want[i]) ? 0 : std::numeric_limits<double>::infinity();
+      diff = std::max(diff, e);
+      bitwise &= std::memcmp(&got[i], &want[i], sizeof(double)) == 0;
+    }
+    double rel = diff == 0 ? 0 : (scale > 0 ? diff / scale : std::numeric_limits<double>::infinity());
+    d.max_abs = std::max(d.max_abs, diff);
+    d.max_rel = std::max(d.max_rel, rel);
+    ++d.compared;
+    bool bad = opts_.replay_tolerance > 0 ? rel > opts_.replay_tolerance : !bitwise;
+    if (bad && d.first_step < 0) d.first_step = step;
+  }
+
+  // Compares a reply with row `row` of the recorded outputs (step = row - 1; -1: INITIALIZE).
+  void compareReply(const TrafficReader& tr, const InMessage& m, std::uint64_t row) {
+    const std::string& inst = opts_.replay_module;
+    long long step = static_cast<long long>(row) - 1;
+    if (opts_.replay_last_only && static_cast<long long>(row) != steps_) return;
+    for (const std::string& b : tr.blocks(inst, "out")) {
+      std::vector<double> want = tr.row(inst, "out", b, row);
+      if (b == "scalars") {
+        // Another solver's scalars (residuals, energies) are its own: with a tolerance only
+        // the exchanged fields are compared.
+        if (opts_.replay_tolerance > 0) continue;
+        // Matched by name (another solver may report other scalars).
+        std::vector<std::string> want_names, got_names;
+        std::istringstream wn(tr.text(inst, "out_text")), gn(m.header.text);
+        for (std::string s; std::getline(wn, s);) want_names.push_back(s);
+        for (std::string s; std::getline(gn, s);) got_names.push_back(s);
+        int gi = m.find("scalars");
+        if (gi < 0) throw RunError("module '" + inst + "' sent no scalars block at step " + std::to_string(step));
+        auto got = m.block(static_cast<std::size_t>(gi));
+        for (std::size_t i = 0; i < want_names.size() && i < want.size(); ++i) {
+          auto it = std::find(got_names.begin(), got_names.end(), want_names[i]);
+          if (it == got_names.end()) continue;
+          std::size_t j = static_cast<std::size_t>(it - got_names.begin());
+          if (j < got.size()) compareBlock("scalar " + want_names[i], got.subspan(j, 1), std::span<const double>(&want[i], 1), step);
+        }
+        continue;
+      }
+      int i = m.find(b);
+      if (i < 0)
+        throw RunError("module '" + inst + "' did not send " + inst + "/" + b + " at step " + std::to_string(step) +
+                       "; the recording has it");
+      compareBlock(inst + "/" + b, m.block(static_cast<std::size_t>(i)), want, step);
+    }
+  }
+
+  int replay() {
+    namespace fs = std::filesystem;
+    const std::string& inst = opts_.replay_module;
+    Link& l = *links_.at(0);
+    TrafficReader tr((fs::path(opts_.out_dir) / "traffic.h5").string());
+    if (!tr.hasInstance(inst)) throw RunError("the recording has no module '" + inst + "'");
+    setup();
+    dt_ = tr.dt();
+    steps_ = static_cast<long long>(tr.steps());
+    std::fprintf(stderr, "floe replay: module '%s' (%s), stable dt %s s, recorded dt %s s, %lld steps\n", inst.c_str(),
+                 l.spec.exec.c_str(), fmtTime(l.stable_dt).c_str(), fmtTime(dt_).c_str(), steps_);
+    // The mesh calls of the recorded run, in order.
+    std::istringstream calls(tr.text(inst, "setup"));
+    for (std::string line; std::getline(calls, line);) {
+      std::string verb = line.substr(0, 3), mesh = line.size() > 4 ? line.substr(4) : "";
+      Header h;
+      h.name = mesh;
+      if (verb == "set") {
+        std::vector<double> points, cells;
+        std::string cell_type;
+        tr.mesh(inst, mesh, points, cells, cell_type);
+        int k = cell_type == "hex8" ? 8 : cell_type == "quad4" ? 4 : cell_type == "tri3" ? 3 : 1;
+        OutBlock blocks[2] = {{"points", 3, nullptr, points}, {"cells", static_cast<std::uint32_t>(k), nullptr, cells}};
+        h.text = cell_type;
+        ask(l, Type::SetMesh, h, blocks);
+      } else {
+        ask(l, Type::GetMesh, h);
+      }
+      await(all(), scene_.timeout_s, [](Link&, InMessage&&) {});
+    }
+    {
+      Header h;
+      h.dt = dt_;
+      h.text = tr.text(inst, "initialize");
+      ask(l, Type::Initialize, h);
+      await(all(), scene_.setup_timeout_s, [&](Link&, InMessage&& m) { compareReply(tr, m, 0); });
+    }
+    std::vector<std::string> order;
+    {
+      std::istringstream in(tr.text(inst, "in_order"));
+      for (std::string s; std::getline(in, s);) order.push_back(s);
+    }
+    std::string global_text = tr.text(inst, "global_text");
+    std::vector<std::vector<double>> inputs(order.size());
+    std::vector<OutBlock> blocks(order.size());
+    loop_start_ = last_progress_ = Clock::now();
+    for (long long n = 0; n < steps_; ++n) {
+      step_ = n;
+      for (std::size_t b = 0; b < order.size(); ++b) {
+        inputs[b] = tr.row(inst, "in", order[b], static_cast<std::uint64_t>(n));
+        blocks[b] = {order[b], static_cast<std::uint32_t>(tr.components(inst, "in", order[b])), nullptr, inputs[b]};
+      }
+      Header h;
+      h.step = static_cast<std::uint64_t>(n);
+      h.time = n * dt_;
+      h.dt = dt_;
+      h.text = global_text;
+      ask(l, Type::Step, h, blocks);
+      await(all(), scene_.timeout_s, [&](Link&, InMessage&& m) { compareReply(tr, m, static_cast<std::uint64_t>(n) + 1); });
+      progress(n + 1, false);
+    }
+    progress(steps_, true);
+    step_ = steps_;
+    ask(l, Type::Finalize);
+    await(all(), scene_.setup_timeout_s, [](Link&, InMessage&&) {});
+    l.connected = false;
+    l.child.waitExit(10.0);
+    torn_down_ = true;
+    // The report: JSON on stdout, the verdict on stderr.
+    json::Object o;
+    o.add("module", inst).add("exec", l.spec.exec).add("steps", steps_).add("tolerance", opts_.replay_tolerance);
+    o.add("compared", opts_.replay_last_only ? "last step" : "every step");
+    double worst = 0;
+    std::string first_key;
+    long long first_step = -1;
+    for (const auto& [key, d] : differences_) {
+      worst = std::max(worst, d.max_rel);
+      if (d.first_step >= 0 && (first_step < 0 || d.first_step < first_step)) {
+        first_step = d.first_step;
+        first_key = key;
+      }
+    }
+    bool passed = first_step < 0;
+    o.add("passed", passed).add("bitwise", opts_.replay_tolerance == 0).add("max_relative_difference", worst);
+    json::Object blocks_json;
+    for (const auto& [key, d] : differences_) {
+      json::Object b;
+      b.add("max_abs", d.max_abs).add("max_rel", d.max_rel).add("first_step", d.first_step);
+      blocks_json.raw(key, b.str(0));
+    }
+    o.raw("outputs", blocks_json.str(4));
+    std::printf("%s\n", o.str().c_str());
+    if (!ipc_dir_.empty()) {
+      std::error_code ec;
+      fs::remove_all(ipc_dir_, ec);
+    }
+    if (passed) {
+      std::fprintf(stderr, "floe replay: module '%s' reproduced %zu recorded outputs over %lld steps (%s)\n",
+                   inst.c_str(), differences_.size(), steps_,
+                   opts_.replay_tolerance == 0 ? "bitwise" : ("max relative difference " + fmtTime(worst)).c_str());
+      return 0;
+    }
+    const Difference& d = differences_.at(first_key);
+    std::fprintf(stderr,
+                 "floe replay: error: module '%s' differs from the recording: %s first %s at step %lld (max |difference| "
+                 "%s, relative %s)\n",
+                 inst.c_str(), first_key.c_str(),
+                 opts_.replay_tolerance == 0 ? "differs bitwise" : ("exceeds tolerance " + fmtTime(opts_.replay_tolerance)).c_str(),
+                 first_step, fmtTime(d.max_abs).c_str(), fmtTime(d.max_rel).c_str());
+    return 1;
   }
 
   void finish() {
@@ -849,6 +1219,10 @@ class Coupler {
       l->child.waitExit(10.0);
     }
     results_.close();
+    if (traffic_.isOpen()) {
+      traffic_.setSteps(static_cast<std::uint64_t>(recorded_steps_));
+      traffic_.close();
+    }
     double wall_s = std::chrono::duration<double>(Clock::now() - run_start_).count();
 
     // Flat summary; a result name reported by two modules is prefixed with the instance name.
@@ -897,6 +1271,10 @@ class Coupler {
   std::vector<std::unique_ptr<Exchange>> exchanges_;
   std::vector<std::vector<Link*>> levels_;
   ResultsFile results_;
+  TrafficWriter traffic_;
+  long long recorded_steps_ = 0;
+  std::string last_checkpoint_, previous_checkpoint_;
+  std::map<std::string, Difference> differences_;
   std::vector<std::string> global_names_;
   std::vector<double> global_values_;
   std::string global_text_;

@@ -16,6 +16,14 @@ struct RunOptions {
   std::string out_dir;       // empty with check_only
   bool check_only = false;   // validate: launch, describe, configure, check exchanges; no setup
   bool progress = true;      // progress line on stderr
+  bool record = false;       // --record: every exchanged field of every step to DIR/traffic.h5
+  long long checkpoint_every = 0;  // --checkpoint-every N: coordinated checkpoints (0: none)
+  bool restart = false;      // --restart: resume the run in out_dir from its last checkpoint
+  // floe replay: only this module runs, fed the inputs recorded in out_dir/traffic.h5; its
+  // outputs are compared with the recorded ones (bitwise with tolerance 0, else relative).
+  std::string replay_module;
+  double replay_tolerance = 0;
+  bool replay_last_only = false;  // --compare last: only the outputs of the last step
 };
 
 // Set by the orchestrator's SIGINT/SIGTERM handler: the run stops at the next poll.

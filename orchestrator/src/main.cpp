@@ -1,5 +1,7 @@
 // floe: the orchestrator.
-//   floe run SCENE --out DIR [--set key=value]...   run a scene
+//   floe run SCENE --out DIR [--set key=value]... [--record] [--checkpoint-every N]   run a scene
+//   floe run --restart DIR [--checkpoint-every N]   resume a run from its last checkpoint
+//   floe replay DIR --module NAME [--exec EXE] [--tolerance T]   one module against a recording
 //   floe check SCENE [--set key=value]...           validate only (exit 0 valid, 1 invalid)
 //   floe modules                                    the module executables found, and what each declares
 // --set values may hold commas ([16, 4, 4]): never split option values.
@@ -7,6 +9,7 @@
 #include <cxxopts.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -22,13 +25,19 @@ namespace {
 int usage(FILE* f) {
   std::fprintf(f,
                "usage:\n"
-               "  floe run SCENE --out DIR [--set KEY=VALUE]... [--quiet]\n"
+               "  floe run SCENE --out DIR [--set KEY=VALUE]... [--quiet] [--record] [--checkpoint-every N]\n"
+               "  floe run --restart DIR [--checkpoint-every N]\n"
+               "  floe replay DIR --module NAME [--exec EXE] [--tolerance T] [--compare all|last]\n"
                "  floe check SCENE [--set KEY=VALUE]...\n"
                "  floe lindqvist SCENE [--set KEY=VALUE]...\n"
                "  floe modules\n"
                "  floe --version\n"
                "\nSCENE is a YAML file (see configs/ and docs/scene-format.md); --set overrides any key,\n"
-               "e.g. --set time.steps=100 --set modules.fem.exec=floe-fem-implicit\n");
+               "e.g. --set time.steps=100 --set modules.fem.exec=floe-fem-implicit\n"
+               "--record stores every exchanged field of every step in DIR/traffic.h5; `floe replay` then runs\n"
+               "one module alone on the recorded inputs and compares its outputs (bitwise, or within --tolerance,\n"
+               "relative). --checkpoint-every N writes DIR/checkpoints/ every N steps; --restart DIR resumes the\n"
+               "run in DIR (scene: DIR/scene.yaml) from the last one, with a bitwise identical results.h5.\n");
   return f == stderr ? 2 : 0;
 }
 
@@ -45,7 +54,7 @@ int main(int argc, char** argv) {
   }
   if (cmd == "modules") return listModules();
   if (cmd == "lindqvist") return lindqvistCommand(argc, argv);
-  if (cmd != "run" && cmd != "check") {
+  if (cmd != "run" && cmd != "check" && cmd != "replay") {
     std::fprintf(stderr, "floe: unknown command '%s'\n", cmd.c_str());
     return usage(stderr);
   }
@@ -54,7 +63,13 @@ int main(int argc, char** argv) {
   opts.add_options()("scene", "scene file", cxxopts::value<std::string>())(
       "out", "output directory", cxxopts::value<std::string>())(
       "set", "override a scene key: KEY=VALUE", cxxopts::value<std::vector<std::string>>())(
-      "quiet", "no progress line")("h,help", "help");
+      "quiet", "no progress line")("record", "store every exchanged field in DIR/traffic.h5")(
+      "checkpoint-every", "checkpoint every N steps", cxxopts::value<std::string>())(
+      "restart", "resume the run in DIR from its last checkpoint", cxxopts::value<std::string>())(
+      "module", "floe replay: the module instance to replay", cxxopts::value<std::string>())(
+      "exec", "floe replay: run this executable instead of the recorded one", cxxopts::value<std::string>())(
+      "tolerance", "floe replay: relative tolerance (0: bitwise)", cxxopts::value<double>())(
+      "compare", "floe replay: all (every step) or last (the last step only)", cxxopts::value<std::string>())("h,help", "help");
   opts.parse_positional({"scene"});
   cxxopts::ParseResult args;
   try {
@@ -64,25 +79,80 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (args.count("help")) return usage(stdout);
-  if (!args.count("scene")) {
-    std::fprintf(stderr, "floe %s: a SCENE file is required\n", cmd.c_str());
+  auto refuse = [&](const std::string& why) {
+    std::fprintf(stderr, "floe %s: %s\n", cmd.c_str(), why.c_str());
     return 2;
-  }
+  };
   std::vector<std::string> sets;
   if (args.count("set")) sets = args["set"].as<std::vector<std::string>>();
   RunOptions ro;
   ro.check_only = cmd == "check";
   ro.progress = !args.count("quiet");
-  if (cmd == "run") {
-    if (!args.count("out")) {
-      std::fprintf(stderr, "floe run: --out DIR is required\n");
-      return 2;
+  std::string scene_path;
+  if (cmd != "replay") {
+    for (const char* o : {"module", "exec", "tolerance", "compare"})
+      if (args.count(o)) return refuse(std::string("--") + o + " belongs to floe replay");
+  }
+  if (cmd != "run") {
+    for (const char* o : {"record", "checkpoint-every", "restart"})
+      if (args.count(o)) return refuse(std::string("--") + o + " belongs to floe run");
+  }
+  if (cmd == "replay") {
+    // floe replay DIR --module NAME: the positional argument is the recorded run's directory.
+    if (!args.count("scene")) return refuse("the directory of a run made with --record is required");
+    if (!args.count("module")) return refuse("--module NAME is required (the module instance to replay)");
+    ro.out_dir = args["scene"].as<std::string>();
+    ro.replay_module = args["module"].as<std::string>();
+    if (args.count("tolerance")) {
+      ro.replay_tolerance = args["tolerance"].as<double>();
+      if (!(ro.replay_tolerance >= 0)) return refuse("--tolerance must be >= 0");
     }
-    ro.out_dir = args["out"].as<std::string>();
+    if (args.count("compare")) {
+      std::string c = args["compare"].as<std::string>();
+      if (c != "all" && c != "last") return refuse("--compare must be 'all' or 'last', got '" + c + "'");
+      ro.replay_last_only = c == "last";
+    }
+    if (args.count("exec")) sets.push_back("modules." + ro.replay_module + ".exec=" + args["exec"].as<std::string>());
+    scene_path = (std::filesystem::path(ro.out_dir) / "scene.yaml").string();
+    if (!std::filesystem::exists(scene_path)) return refuse(scene_path + " does not exist (not a floe run directory)");
+  } else if (cmd == "run" && args.count("restart")) {
+    if (args.count("scene") || args.count("out") || args.count("set") || args.count("record"))
+      return refuse("--restart DIR takes the scene and output directory from DIR (no SCENE, --out, --set or --record)");
+    ro.out_dir = args["restart"].as<std::string>();
+    ro.restart = true;
+    scene_path = (std::filesystem::path(ro.out_dir) / "scene.yaml").string();
+    if (!std::filesystem::exists(scene_path)) return refuse(scene_path + " does not exist (not a floe run directory)");
+  } else {
+    if (!args.count("scene")) return refuse("a SCENE file is required");
+    scene_path = args["scene"].as<std::string>();
+    if (cmd == "run") {
+      if (!args.count("out")) return refuse("--out DIR is required");
+      ro.out_dir = args["out"].as<std::string>();
+    }
+  }
+  if (cmd == "run") {
+    ro.record = args.count("record") > 0;
+    if (args.count("checkpoint-every")) {
+      // Parsed here: cxxopts' integer parser trips a GCC 12 -Wrestrict false positive.
+      std::string v = args["checkpoint-every"].as<std::string>();
+      char* end = nullptr;
+      ro.checkpoint_every = std::strtoll(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || ro.checkpoint_every <= 0)
+        return refuse("--checkpoint-every must be a positive number of steps, got '" + v + "'");
+    }
   }
   installSignalHandlers();
   try {
-    SceneFile file(args["scene"].as<std::string>(), sets);
+    SceneFile file(scene_path, sets);
+    if (cmd == "replay" && !file.parse().modules.empty()) {
+      bool found = false;
+      std::string have;
+      for (const auto& m : file.parse().modules) {
+        found |= m.name == ro.replay_module;
+        have += (have.empty() ? "" : ", ") + m.name;
+      }
+      if (!found) return refuse("the recorded scene has no module '" + ro.replay_module + "' (it has " + have + ")");
+    }
     Scene scene = file.parse();
     return runScene(file, scene, ro);
   } catch (const SceneError& e) {

@@ -14,6 +14,9 @@ ResultsFile::~ResultsFile() {
 }
 
 void ResultsFile::create(const std::string& path, const std::string& scene, double dt) {
+  rows_ = 0;
+  history_.clear();
+  flushes_.clear();
   file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file_ < 0) throw std::runtime_error("cannot create " + path);
   hid_t space = H5Screate(H5S_SCALAR);
@@ -27,19 +30,27 @@ void ResultsFile::create(const std::string& path, const std::string& scene, doub
   H5Awrite(b, H5T_NATIVE_DOUBLE, &dt);
   H5Aclose(b);
   H5Sclose(space);
-  last_flush_ = std::chrono::steady_clock::now();
 }
 
 long long ResultsFile::create1d(const std::string& path) {
   hsize_t dims[1] = {0}, maxdims[1] = {H5S_UNLIMITED}, chunk[1] = {1024};
   hid_t space = H5Screate_simple(1, dims, maxdims);
-  hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
-  H5Pset_create_intermediate_group(lcpl, 1);
+  // Parent groups without timestamps (intermediate groups would carry the creation time).
+  for (std::size_t pos = path.find('/', 1); pos != std::string::npos; pos = path.find('/', pos + 1)) {
+    std::string g = path.substr(0, pos);
+    if (H5Lexists(file_, g.c_str(), H5P_DEFAULT) > 0) continue;
+    hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
+    H5Pset_obj_track_times(gcpl, 0);
+    hid_t gid = H5Gcreate2(file_, g.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT);
+    H5Pclose(gcpl);
+    if (gid < 0) throw std::runtime_error("results.h5: cannot create group " + g);
+    H5Gclose(gid);
+  }
   hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
   H5Pset_chunk(dcpl, 1, chunk);
-  hid_t set = H5Dcreate2(file_, path.c_str(), H5T_NATIVE_DOUBLE, space, lcpl, dcpl, H5P_DEFAULT);
+  H5Pset_obj_track_times(dcpl, 0);
+  hid_t set = H5Dcreate2(file_, path.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
   H5Pclose(dcpl);
-  H5Pclose(lcpl);
   H5Sclose(space);
   if (set < 0) throw std::runtime_error("results.h5: cannot create dataset " + path);
   return set;
@@ -74,14 +85,41 @@ void ResultsFile::append(std::uint64_t step, double time, const std::vector<doub
   extend(sets_[1], &s);
   for (std::size_t i = 0; i < values.size() && i + 2 < sets_.size(); ++i) extend(sets_[i + 2], &values[i]);
   ++rows_;
-  auto now = std::chrono::steady_clock::now();
-  if (now - last_flush_ > std::chrono::seconds(1)) flush();
+  if (keep_history_) {
+    history_.push_back(time);
+    history_.push_back(s);
+    history_.insert(history_.end(), values.begin(), values.end());
+  }
+  if (rows_ % kFlushRows == 0) flush();
 }
 
 void ResultsFile::flush() {
   if (file_ < 0) return;
   H5Fflush(file_, H5F_SCOPE_GLOBAL);
-  last_flush_ = std::chrono::steady_clock::now();
+  if (keep_history_) flushes_.push_back(static_cast<double>(rows_));
+}
+
+void ResultsFile::replay(std::span<const double> history, std::span<const double> flushes) {
+  std::size_t width = sets_.size();
+  if (width < 2 || history.size() % width != 0)
+    throw std::runtime_error("results.h5: the checkpointed rows have " + std::to_string(history.size()) +
+                             " values, not a multiple of the " + std::to_string(width) + " columns of this run");
+  std::size_t next_flush = 0;
+  std::vector<double> values(width - 2);
+  for (std::size_t r = 0; r * width < history.size(); ++r) {
+    const double* row = history.data() + r * width;
+    values.assign(row + 2, row + width);
+    append(static_cast<std::uint64_t>(row[1]), row[0], values);  // flushes every kFlushRows itself
+    // The recorded flushes after this row; append() already made the one every kFlushRows.
+    bool automatic = rows_ % kFlushRows == 0;
+    while (next_flush < flushes.size() && flushes[next_flush] <= static_cast<double>(rows_)) {
+      if (flushes[next_flush] == static_cast<double>(rows_)) {
+        if (automatic) automatic = false;
+        else flush();
+      }
+      ++next_flush;
+    }
+  }
 }
 
 void ResultsFile::close() {

@@ -1,10 +1,13 @@
 // DIR/results.h5: time histories of every per-step scalar, appended as the run goes and
-// flushed at least once a second and at every field output, so a run that dies leaves a
-// valid file up to its last flush. Layout: /time, /step, /<instance>/<scalar> (1-D, extendible).
+// flushed every kFlushRows rows and at every field output, so a run that dies leaves a valid
+// file up to its last flush. Layout: /time, /step, /<instance>/<scalar> (1-D, extendible).
+// The file's bytes depend only on the sequence of appends and flushes (no timestamps, no
+// wall-clock flushes): a restarted run that replays the rows and flushes of its checkpoint
+// writes a file bitwise identical to that of an uninterrupted run.
 #pragma once
 
-#include <chrono>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -24,13 +27,23 @@ class ResultsFile {
   void flush();
   void close();
 
+  static constexpr std::uint64_t kFlushRows = 1024;
+  // Checkpoints: the rows appended so far ([time, step, values...] each) and the row counts
+  // after which flush() was called; replay() appends and flushes them again in that order.
+  void keepHistory() { keep_history_ = true; }
+  const std::vector<double>& history() const { return history_; }
+  const std::vector<double>& flushes() const { return flushes_; }
+  std::uint64_t rows() const { return rows_; }
+  void replay(std::span<const double> history, std::span<const double> flushes);
+
  private:
   long long create1d(const std::string& path);
   void extend(long long set, const double* v);
   long long file_ = -1;
   std::vector<long long> sets_;  // time, step, then one per column
   std::uint64_t rows_ = 0;
-  std::chrono::steady_clock::time_point last_flush_;
+  bool keep_history_ = false;
+  std::vector<double> history_, flushes_;
 };
 
 }  // namespace floe::orch

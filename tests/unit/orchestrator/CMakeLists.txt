@@ -10,3 +10,5 @@ floe_add_test(test_contract SOURCES test_contract.cpp helpers.cpp LIBS floe_orch
 add_dependencies(test_oscillators floe floe-oscillator)
 add_dependencies(test_health floe floe-oscillator)
 add_dependencies(test_contract floe floe-oscillator)
+floe_add_test(test_restart SOURCES test_restart.cpp helpers.cpp LIBS floe_orchestrator_core)
+add_dependencies(test_restart floe floe-oscillator)

@@ -1,0 +1,5 @@
+# Record and replay of the coupled PD-FEM beam (issue 5: each module alone).
+floe_add_test(test_replay SOURCES test_replay.cpp ${CMAKE_SOURCE_DIR}/tests/unit/orchestrator/helpers.cpp
+              LIBS floe_orchestrator_core)
+target_include_directories(test_replay PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit/orchestrator)
+add_dependencies(test_replay floe floe-pd floe-fem floe-fem-implicit)
