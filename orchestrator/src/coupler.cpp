@@ -119,20 +119,24 @@ class Coupler {
     configure();
     if (!opts_.replay_module.empty()) return replay();
     checkExchanges();
-    if (opts_.check_only) {
-      teardown("floe check finished");
-      std::printf("%s: valid (%zu modules, %zu exchanges)\n", scene_.file.c_str(), links_.size(),
-                  exchanges_.size());
-      return 0;
-    }
+    if (opts_.check_only && opts_.quick) return checked("configuration only (--quick)");
     setup();
     chooseTimeStep();
     fetchMeshes();
     buildMappings();
     schedule();
+    if (opts_.check_only)
+      return checked("dt " + fmtTime(dt_) + " s, " + std::to_string(steps_) + " steps; meshes and mappings built");
     prepareOutput();
     loop();
     finish();
+    return 0;
+  }
+
+  int checked(const std::string& what) {
+    teardown("floe check finished");
+    std::printf("%s: valid (%zu modules, %zu exchanges; %s)\n", scene_.file.c_str(), links_.size(), exchanges_.size(),
+                what.c_str());
     return 0;
   }
 

@@ -14,7 +14,10 @@ namespace floe::orch {
 
 struct RunOptions {
   std::string out_dir;       // empty with check_only
-  bool check_only = false;   // validate: launch, describe, configure, check exchanges; no setup
+  // floe check: launch, describe, configure, check the exchanges; then (unless quick) set the
+  // modules up, choose and check the time step, build the mappings (overlaps) and stop.
+  bool check_only = false;
+  bool quick = false;        // floe check --quick: stop after configure and the exchange checks
   bool progress = true;      // progress line on stderr
   bool record = false;       // --record: every exchanged field of every step to DIR/traffic.h5
   long long checkpoint_every = 0;  // --checkpoint-every N: coordinated checkpoints (0: none)

@@ -2,7 +2,8 @@
 //   floe run SCENE --out DIR [--set key=value]... [--record] [--checkpoint-every N]   run a scene
 //   floe run --restart DIR [--checkpoint-every N]   resume a run from its last checkpoint
 //   floe replay DIR --module NAME [--exec EXE] [--tolerance T]   one module against a recording
-//   floe check SCENE [--set key=value]...           validate only (exit 0 valid, 1 invalid)
+//   floe check SCENE [--set key=value]... [--quick] validate: configure, set up, check dt and
+//                                                   mappings; no time step (exit 0 valid, 1 invalid)
 //   floe modules                                    the module executables found, and what each declares
 // --set values may hold commas ([16, 4, 4]): never split option values.
 #define CXXOPTS_VECTOR_DELIMITER '\0'
@@ -28,7 +29,7 @@ int usage(FILE* f) {
                "  floe run SCENE --out DIR [--set KEY=VALUE]... [--quiet] [--record] [--checkpoint-every N]\n"
                "  floe run --restart DIR [--checkpoint-every N]\n"
                "  floe replay DIR --module NAME [--exec EXE] [--tolerance T] [--compare all|last]\n"
-               "  floe check SCENE [--set KEY=VALUE]...\n"
+               "  floe check SCENE [--set KEY=VALUE]... [--quick]\n"
                "  floe lindqvist SCENE [--set KEY=VALUE]...\n"
                "  floe modules\n"
                "  floe --version\n"
@@ -63,7 +64,7 @@ int main(int argc, char** argv) {
   opts.add_options()("scene", "scene file", cxxopts::value<std::string>())(
       "out", "output directory", cxxopts::value<std::string>())(
       "set", "override a scene key: KEY=VALUE", cxxopts::value<std::vector<std::string>>())(
-      "quiet", "no progress line")("record", "store every exchanged field in DIR/traffic.h5")(
+      "quiet", "no progress line")("quick", "floe check: configuration only (no module setup)")("record", "store every exchanged field in DIR/traffic.h5")(
       "checkpoint-every", "checkpoint every N steps", cxxopts::value<std::string>())(
       "restart", "resume the run in DIR from its last checkpoint", cxxopts::value<std::string>())(
       "module", "floe replay: the module instance to replay", cxxopts::value<std::string>())(
@@ -93,6 +94,8 @@ int main(int argc, char** argv) {
     for (const char* o : {"module", "exec", "tolerance", "compare"})
       if (args.count(o)) return refuse(std::string("--") + o + " belongs to floe replay");
   }
+  if (cmd != "check" && args.count("quick")) return refuse("--quick belongs to floe check");
+  ro.quick = args.count("quick") > 0;
   if (cmd != "run") {
     for (const char* o : {"record", "checkpoint-every", "restart"})
       if (args.count(o)) return refuse(std::string("--") + o + " belongs to floe run");
