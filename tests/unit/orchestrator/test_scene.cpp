@@ -34,6 +34,19 @@ TEST_CASE("floe check accepts the shipped oscillators scene", "[scene]") {
   CHECK(r.output.find("valid") != std::string::npos);
 }
 
+TEST_CASE("floe check refuses a time step above the stable limit; --quick checks the configuration only", "[scene]") {
+  Result r = sh(bin("floe") + " check " + source("configs/oscillators.yaml") + " --set time.dt=1");
+  INFO(r.output);
+  CHECK(r.status == 1);
+  CHECK(r.output.find("time.dt: 1 s is above the stable limit 0.0894427 s of module 'right'") != std::string::npos);
+  Result quick = sh(bin("floe") + " check " + source("configs/oscillators.yaml") + " --set time.dt=1 --quick");
+  INFO(quick.output);
+  CHECK(quick.status == 0);
+  CHECK(quick.output.find("configuration only (--quick)") != std::string::npos);
+  Result bad = sh(bin("floe") + " run " + source("configs/oscillators.yaml") + " --out /tmp/never --quick");
+  CHECK(bad.status == 2);
+}
+
 TEST_CASE("a misspelled key is named with its line, in orchestrator and module sections", "[scene]") {
   std::string dir = tempDir("scene");
   SECTION("module key (validated by the module)") {
