@@ -1,5 +1,7 @@
 #include "floe/checkpoint.hpp"
 
+#include "floe/hdf5_quiet.hpp"
+
 #include <hdf5.h>
 
 #include <cstdio>
@@ -30,12 +32,10 @@ CheckpointWriter::CheckpointWriter(const std::string& path, const std::string& k
   std::error_code ec;
   auto parent = std::filesystem::path(path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-  H5E_auto2_t old_func;
-  void* old_data;
-  H5Eget_auto2(H5E_DEFAULT, &old_func, &old_data);
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  file_ = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  H5Eset_auto2(H5E_DEFAULT, old_func, old_data);
+  {
+    QuietHdf5 quiet;
+    file_ = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  }
   if (file_ < 0) throw std::runtime_error("cannot create checkpoint " + tmp_);
   putText("kind", kind);
 }
@@ -75,12 +75,10 @@ void CheckpointWriter::commit() {
 
 CheckpointReader::CheckpointReader(const std::string& path, const std::string& kind) : path_(path) {
   if (!std::filesystem::exists(path)) throw std::runtime_error("checkpoint " + path + " does not exist");
-  H5E_auto2_t old_func;
-  void* old_data;
-  H5Eget_auto2(H5E_DEFAULT, &old_func, &old_data);
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  H5Eset_auto2(H5E_DEFAULT, old_func, old_data);
+  {
+    QuietHdf5 quiet;
+    file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  }
   if (file_ < 0) throw std::runtime_error("checkpoint " + path + " is not a readable HDF5 file");
   std::string k = has("kind") ? text("kind") : "";
   if (k != kind) {

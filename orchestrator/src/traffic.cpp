@@ -1,5 +1,7 @@
 #include "traffic.hpp"
 
+#include "floe/hdf5_quiet.hpp"
+
 #include <hdf5.h>
 
 #include <stdexcept>
@@ -170,12 +172,10 @@ void TrafficWriter::close() {
 }
 
 TrafficReader::TrafficReader(const std::string& path) : path_(path) {
-  H5E_auto2_t f;
-  void* d;
-  H5Eget_auto2(H5E_DEFAULT, &f, &d);
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  H5Eset_auto2(H5E_DEFAULT, f, d);
+  {
+    QuietHdf5 quiet;
+    file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  }
   if (file_ < 0) throw std::runtime_error("cannot open " + path + " (was the run made with --record?)");
   scene_ = readAttrText(static_cast<hid_t>(file_), "scene");
   dt_ = readAttrNumber(static_cast<hid_t>(file_), "dt");
