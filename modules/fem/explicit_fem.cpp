@@ -19,7 +19,7 @@ void ExplicitFem::setup() {
   tip_ = tipDeflection();
 }
 
-void ExplicitFem::initialize(double dt) { (void)dt; }
+void ExplicitFem::initialize(double dt) { beginEnergyMonitor(dt); }
 
 void ExplicitFem::advance(const floe::StepInfo& step) {
   const std::size_t n = model_.ndof;
@@ -74,7 +74,7 @@ void ExplicitFem::advance(const floe::StepInfo& step) {
   }
   kinetic_ = ke;
   strain_ = se;
-  work_ += dw;
+  addWork(dw);
   residual_ = relativeResidualOf(fint_, fext_);
   tip_ = tipDeflection();
   // Advance.
@@ -94,6 +94,30 @@ void ExplicitFem::extraScalars(floe::Scalars& out) const {
     out.set("sum:adr_num", adr_num_);
     out.set("sum:adr_den", adr_den_);
   }
+}
+
+// The integrator's history: F^{n-1} (ADR stiffness estimate), P^{n-1} and u^{n-1} (work),
+// the damping coefficient and this module's Rayleigh sums of the last step, the tip at t_n.
+// (F_, P_, vprev_ are overwritten before use in every step.)
+void ExplicitFem::saveState(floe::CheckpointWriter& w) const {
+  w.put("explicit_Fprev", Fprev_);
+  w.put("explicit_Pprev", Pprev_);
+  w.put("explicit_uprev", uprev_);
+  const double scal[5] = {c_, adr_num_, adr_den_, tip_, started_ ? 1.0 : 0.0};
+  w.put("explicit_scalars", std::span<const double>(scal, 5));
+}
+
+void ExplicitFem::restoreState(const floe::CheckpointReader& r) {
+  r.get("explicit_Fprev", Fprev_);
+  r.get("explicit_Pprev", Pprev_);
+  r.get("explicit_uprev", uprev_);
+  double scal[5];
+  r.get("explicit_scalars", std::span<double>(scal, 5));
+  c_ = scal[0];
+  adr_num_ = scal[1];
+  adr_den_ = scal[2];
+  tip_ = scal[3];
+  started_ = scal[4] != 0;
 }
 
 }  // namespace floe::fem

@@ -30,6 +30,8 @@ class ExplicitFem : public FemModuleBase {
   }
   void extraScalars(floe::Scalars& out) const override;
   double scalarTip() const override { return tip_; }  // at t_n like the energies
+  void saveState(floe::CheckpointWriter& w) const override;
+  void restoreState(const floe::CheckpointReader& r) override;
 
  private:
   std::vector<double> F_, Fprev_, P_, Pprev_, uprev_, vprev_;

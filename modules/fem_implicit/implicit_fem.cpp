@@ -29,6 +29,7 @@ void ImplicitFem::initialize(double dt) {
   }
   externalPower(fint_, fext_, Pprev_);
   residual_ = relativeResidualOf(fint_, fext_);
+  beginEnergyMonitor(dt);
 }
 
 void ImplicitFem::advance(const floe::StepInfo& step) {
@@ -71,7 +72,7 @@ void ImplicitFem::advance(const floe::StepInfo& step) {
   }
   kinetic_ = model_.static_analysis ? 0.0 : ke;
   strain_ = se;
-  work_ += dw;
+  addWork(dw);
   std::swap(u_, unew_);
   std::swap(Pprev_, P_);
   if (model_.static_analysis) {
@@ -86,5 +87,18 @@ void ImplicitFem::advance(const floe::StepInfo& step) {
 }
 
 std::map<std::string, double> ImplicitFem::finalize() { return FemModuleBase::finalize(); }
+
+// Newmark's history: the acceleration a^n and the power P^n of the trapezoidal work. The
+// factorisation depends only on the scene and dt (rebuilt by initialize, dt checked).
+void ImplicitFem::saveState(floe::CheckpointWriter& w) const {
+  w.put("implicit_a", a_);
+  w.put("implicit_Pprev", Pprev_);
+}
+
+void ImplicitFem::restoreState(const floe::CheckpointReader& r) {
+  if (!factored_) throw std::runtime_error("fem_implicit: restoreCheckpoint before initialize");
+  r.get("implicit_a", a_);
+  r.get("implicit_Pprev", Pprev_);
+}
 
 }  // namespace floe::fem

@@ -21,6 +21,8 @@ class ImplicitFem : public FemModuleBase {
   std::string summaryLine() const override {
     return "implicit reference FEM (static / Newmark), Eigen SimplicialLDLT or SparseLU";
   }
+  void saveState(floe::CheckpointWriter& w) const override;
+  void restoreState(const floe::CheckpointReader& r) override;
 
  private:
   ReducedSolver solver_;

@@ -1,5 +1,6 @@
 #include "floe/fem/module_base.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -26,7 +27,7 @@ void FemModuleBase::configure(const floe::Params& params) {
   model_.configure(params);
   if (params.has("guard")) {
     const Params g = params.child("guard");
-    guard_energy_growth_ = g.number("energy_growth", guard_energy_growth_, Range{1.0, std::numeric_limits<double>::infinity(), true, false});
+    guard_energy_growth_ = g.number("energy_growth", guard_energy_growth_, Range{1.0, std::numeric_limits<double>::infinity(), false, false});
     guard_window_ = static_cast<int>(g.integer("window", guard_window_, 1, 1000000));
     g.finish();
   }
@@ -35,13 +36,33 @@ void FemModuleBase::configure(const floe::Params& params) {
 
 // Stability guards, after every step: the kinetic and strain energies are sums over every dof
 // computed anyway, so a NaN or Inf anywhere shows in them; only then are the nodes scanned.
-// The energy monitor compares K + U at the ends of windows of guard.window steps and stops the
-// run when it grew by more than guard.energy_growth in two windows in a row.
+//
+// Energy balance (every guard.window steps, default 1): E = E_kin + E_elastic (Winkler springs included)
+// of a stable system is at most E0 + W_ext, W_ext the work of every non-internal force (loads,
+// gravity, coupling forces read from readData, support reactions on prescribed dofs); damping
+// only removes energy. The run stops when
+//   E > guard.energy_growth * (E0 + max(W_ext, 0)) + floor,
+//   floor = dt^2/2 sum_free |f_ext + f_cp|_i^2 / m_i + 1e-9 (E0 + sum_n |dW_n|):
+// the kinetic energy one step of the present forces can give before their work is counted
+// (central difference reports v^n, which already holds dt/2 of the step's impulse), and the
+// round-off of the work sum. A loading from rest therefore never trips it (E ~ W_ext); an
+// unstable dt grows E exponentially while W_ext of bounded loads grows at most linearly in u.
+// The reported energies of central difference exceed the conserved discrete energy by at
+// most 1 / (1 - (omega dt / 2)^2) in each mode (5.3 at 0.9 x the exact limit, energy all in
+// the highest mode): the default growth 10 leaves room for it.
+void FemModuleBase::beginEnergyMonitor(double dt) {
+  dt_init_ = dt;
+  model_.internalForce(u_.data(), fint_.data());
+  double e = 0;
+  for (std::size_t i = 0; i < model_.ndof; ++i) e += 0.5 * model_.mass[i] * v_[i] * v_[i] + 0.5 * u_[i] * fint_[i];
+  energy0_ = e;
+}
+
 void FemModuleBase::checkGuards(const floe::StepInfo& step) {
   const double e = kinetic_ + strain_;
-  char buf[512];
+  const int dim = model_.dim;
+  char buf[768];
   if (!std::isfinite(e) || !std::isfinite(work_)) {
-    const int dim = model_.dim;
     for (std::size_t i = 0; i < model_.ndof; ++i) {
       if (std::isfinite(u_[i]) && std::isfinite(v_[i])) continue;
       const std::size_t n = i / dim;
@@ -72,21 +93,31 @@ void FemModuleBase::checkGuards(const floe::StepInfo& step) {
     throw std::runtime_error(buf);
   }
   if ((step.step + 1) % static_cast<std::uint64_t>(guard_window_) != 0) return;
-  if (guard_have_prev_ && guard_prev_ > 0 && e > guard_energy_growth_ * guard_prev_) {
-    if (++guard_growing_ >= 2) {
-      std::snprintf(buf, sizeof buf,
-                    "%s: energy grew from %.4g J to %.4g J in %d steps (more than guard.energy_growth = %g per %d "
-                    "steps, twice in a row) at step %llu: the run went unstable; dt %.6g s vs stable dt %.6g s: dt "
-                    "above the stable limit, or coupling forces too stiff?",
-                    kind().c_str(), guard_prev_, e, guard_window_, guard_energy_growth_, guard_window_,
-                    static_cast<unsigned long long>(step.step), step.dt, stableTimeStep());
-      throw std::runtime_error(buf);
-    }
-  } else {
-    guard_growing_ = 0;
+  const double w_in = energy0_ + std::max(work_, 0.0);
+  if (!(e > guard_energy_growth_ * w_in)) return;  // the common case: no floor needed
+  double impulse = 0;
+  for (std::size_t i = 0; i < model_.ndof; ++i)
+    if (!model_.constrained[i]) impulse += fext_[i] * fext_[i] / model_.mass[i];
+  const double floor = 0.5 * step.dt * step.dt * impulse + 1e-9 * (energy0_ + work_abs_);
+  const double bound = guard_energy_growth_ * w_in + floor;
+  if (!(e > bound)) return;
+  // Name the node holding the most kinetic energy (the largest displacement when at rest).
+  std::size_t worst = 0;
+  double worst_e = -1;
+  for (std::size_t i = 0; i < model_.ndof; ++i) {
+    const double ei = kinetic_ > 0 ? model_.mass[i] * v_[i] * v_[i] : std::abs(u_[i]);
+    if (ei > worst_e) { worst_e = ei; worst = i; }
   }
-  guard_prev_ = e;
-  guard_have_prev_ = true;
+  const double* x = &model_.mesh.x[3 * (worst / dim)];
+  std::snprintf(buf, sizeof buf,
+                "%s: energy balance violated at step %llu (t = %.6g s): kinetic + strain energy %.4g J exceeds "
+                "guard.energy_growth = %g x (initial energy %.4g J + work of loads and coupling forces %.4g J) + "
+                "%.3g J; node %zu at (%.6g, %.6g, %.6g) m has u%c = %g, v%c = %g; dt %.6g s vs stable dt %.6g s: "
+                "dt above the stable limit, or coupling forces too stiff?",
+                kind().c_str(), static_cast<unsigned long long>(step.step), step.time, e, guard_energy_growth_,
+                energy0_, std::max(work_, 0.0), floor, worst / dim, x[0], x[1], x[2], char('x' + worst % dim), u_[worst],
+                char('x' + worst % dim), v_[worst], step.dt, stableTimeStep());
+  throw std::runtime_error(buf);
 }
 
 void FemModuleBase::setup() {
@@ -101,7 +132,8 @@ void FemModuleBase::setup() {
   model_.internalForce(u_.data(), fint_.data());
   strain_ = 0;
   for (std::size_t i = 0; i < n; ++i) strain_ += 0.5 * u_[i] * fint_[i];
-  kinetic_ = work_ = 0;
+  kinetic_ = work_ = work_abs_ = energy0_ = 0;
+  residual_ = 1;
   time_ = 0;
 }
 
@@ -178,6 +210,11 @@ void FemModuleBase::scalars(floe::Scalars& out) const {
 }
 
 void FemModuleBase::writeOutput(const floe::OutputRequest& request) {
+  if (!writer_ && !resume_fields_.empty()) {
+    writer_ = std::make_unique<floe::FieldSeriesWriter>();
+    writer_->resume(request.dir, request.name, resume_fields_);
+    resume_fields_.clear();
+  }
   if (!writer_) {
     writer_ = std::make_unique<floe::FieldSeriesWriter>();
     writer_->open(request.dir, request.name);
@@ -211,6 +248,81 @@ std::map<std::string, double> FemModuleBase::finalize() {
   r["tip_deflection_mean_m"] = model_.probeMean(u_.data());
   r["reaction_force_N"] = model_.supportForce(fint_.data(), fext_.data());
   return r;
+}
+
+namespace {
+
+std::string checkpointKind(std::string kind) {
+  for (char& c : kind)
+    if (c == '_') c = '-';
+  return "floe-" + kind;  // "floe-fem", "floe-fem-implicit"
+}
+
+}  // namespace
+
+// Everything that changes after initialize(): the state (u, v), the coupling force last read
+// (it stays in effect until the next readData, and finalize() uses it), energies and work,
+// residual, time, the guard's reference values, the field writer; then the integrator's own.
+void FemModuleBase::saveCheckpoint(const std::string& path) const {
+  floe::CheckpointWriter w(path, checkpointKind(kind()));
+  const std::int64_t shape[5] = {model_.dim, static_cast<std::int64_t>(model_.mesh.nodeCount()),
+                                 static_cast<std::int64_t>(model_.mesh.elementCount()),
+                                 static_cast<std::int64_t>(model_.ndof),
+                                 static_cast<std::int64_t>(model_.interface_nodes.size())};
+  w.put("mesh_shape", std::span<const std::int64_t>(shape, 5));
+  w.put("dt", dt_init_);
+  w.put("u", u_);
+  w.put("v", v_);
+  w.put("fcp", fcp_);
+  const double scal[8] = {kinetic_, strain_, work_, residual_, time_, energy0_, work_abs_, 0.0};
+  w.put("energies", std::span<const double>(scal, 8));
+  w.putText("fields", writer_ ? writer_->snapshot() : resume_fields_);
+  saveState(w);
+  w.commit();
+}
+
+void FemModuleBase::restoreCheckpoint(const std::string& path) {
+  floe::CheckpointReader r(path, checkpointKind(kind()));
+  std::int64_t shape[5];
+  if (r.size("mesh_shape") != 5) throw std::runtime_error(kind() + ": checkpoint " + path + " has no mesh shape");
+  r.get("mesh_shape", std::span<std::int64_t>(shape, 5));
+  const std::int64_t mine[5] = {model_.dim, static_cast<std::int64_t>(model_.mesh.nodeCount()),
+                                static_cast<std::int64_t>(model_.mesh.elementCount()),
+                                static_cast<std::int64_t>(model_.ndof),
+                                static_cast<std::int64_t>(model_.interface_nodes.size())};
+  if (!std::equal(shape, shape + 5, mine)) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "%s: checkpoint %s was written for another mesh (%lldD, %lld nodes, %lld elements, %lld dofs, %lld "
+                  "interface nodes); this scene's mesh has %lldD, %lld nodes, %lld elements, %lld dofs, %lld interface "
+                  "nodes: restart with the scene the checkpoint was written with",
+                  kind().c_str(), path.c_str(), (long long)shape[0], (long long)shape[1], (long long)shape[2],
+                  (long long)shape[3], (long long)shape[4], (long long)mine[0], (long long)mine[1], (long long)mine[2],
+                  (long long)mine[3], (long long)mine[4]);
+    throw std::runtime_error(buf);
+  }
+  const double dt = r.scalar("dt");
+  if (dt != dt_init_) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%s: checkpoint %s was written with dt = %.17g s; this run has dt = %.17g s",
+                  kind().c_str(), path.c_str(), dt, dt_init_);
+    throw std::runtime_error(buf);
+  }
+  r.get("u", u_);
+  r.get("v", v_);
+  r.get("fcp", fcp_);
+  double scal[8];
+  r.get("energies", std::span<double>(scal, 8));
+  kinetic_ = scal[0];
+  strain_ = scal[1];
+  work_ = scal[2];
+  residual_ = scal[3];
+  time_ = scal[4];
+  energy0_ = scal[5];
+  work_abs_ = scal[6];
+  writer_.reset();
+  resume_fields_ = r.text("fields");
+  restoreState(r);
 }
 
 }  // namespace floe::fem

@@ -8,3 +8,5 @@ floe_add_test(test_fem_dynamics SOURCES test_dynamics.cpp
   LIBS floe_fem_explicit floe_fem_implicit_core LABELS fem)
 floe_add_test(test_fem_scene SOURCES test_scene.cpp
   LIBS floe_fem_explicit floe_fem_implicit_core LABELS fem)
+floe_add_test(test_fem_checkpoint SOURCES test_checkpoint.cpp
+  LIBS floe_fem_explicit floe_fem_implicit_core LABELS fem)

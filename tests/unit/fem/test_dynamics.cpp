@@ -5,7 +5,9 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <limits>
 #include <map>
+#include <stdexcept>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -96,15 +98,21 @@ double exactOmegaMax(const floe::fem::Model& model) {
   return std::sqrt(es.eigenvalues().maxCoeff());
 }
 
+// Largest (K + U) / E0 over the run; +inf when the energy guard stopped it (it must say why).
 double energyGrowth(const std::string& yaml, double dt, std::uint64_t steps) {
   floe::fem::ExplicitFem m;
   build(m, yaml);
   const double e0 = m.strainEnergy();
   double emax = 0;
-  run(m, dt, steps, [&](std::uint64_t) {
-    emax = std::max(emax, (m.kineticEnergy() + m.strainEnergy()) / e0);
-    return emax < 1e6;
-  });
+  try {
+    run(m, dt, steps, [&](std::uint64_t) {
+      emax = std::max(emax, (m.kineticEnergy() + m.strainEnergy()) / e0);
+      return emax < 1e6;
+    });
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()).find("dt above the stable limit") != std::string::npos);
+    return std::numeric_limits<double>::infinity();
+  }
   return emax;
 }
 

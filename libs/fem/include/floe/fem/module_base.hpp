@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "floe/checkpoint.hpp"
 #include "floe/fem/model.hpp"
 #include "floe/module.hpp"
 #include "floe/output.hpp"
@@ -25,6 +26,10 @@ class FemModuleBase : public floe::Module {
   void scalars(floe::Scalars& out) const override;
   void writeOutput(const floe::OutputRequest& request) override;
   std::map<std::string, double> finalize() override;
+  // Checkpoints (kinds "floe-fem", "floe-fem-implicit"): the common state here, the
+  // integrator's own through saveState / restoreState. Refused for another mesh or dt.
+  void saveCheckpoint(const std::string& path) const override;
+  void restoreCheckpoint(const std::string& path) override;
 
   // For in-process tests.
   const Model& model() const { return model_; }
@@ -32,6 +37,7 @@ class FemModuleBase : public floe::Module {
   double kineticEnergy() const { return kinetic_; }
   double strainEnergy() const { return strain_; }
   double externalWork() const { return work_; }
+  double initialEnergy() const { return energy0_; }
   double relativeResidual() const { return residual_; }
   double tipDeflection() const { return model_.has_probe ? model_.probeCentre(u_.data()) : 0.0; }
 
@@ -47,12 +53,24 @@ class FemModuleBase : public floe::Module {
   // Trapezoidal external work increment; P = f_ext + f_cp on free dofs, K u on constrained ones.
   void externalPower(const std::vector<double>& fint, const std::vector<double>& fext,
                      std::vector<double>& P) const;
+  // Adds one step's work of the non-internal forces to W_ext (work_).
+  void addWork(double dw) {
+    work_ += dw;
+    work_abs_ += dw < 0 ? -dw : dw;
+  }
+  // Module-specific checkpoint state (after the common arrays).
+  virtual void saveState(floe::CheckpointWriter& w) const = 0;
+  virtual void restoreState(const floe::CheckpointReader& r) = 0;
 
   // Stability guards (scene keys guard.energy_growth, guard.window); call after each advance().
+  // beginEnergyMonitor(dt): at the end of initialize(), with u_ and v_ at t = 0 (E0).
+  void beginEnergyMonitor(double dt);
   void checkGuards(const floe::StepInfo& step);
-  double guard_energy_growth_ = 10.0, guard_prev_ = 0;
-  int guard_window_ = 10, guard_growing_ = 0;
-  bool guard_have_prev_ = false;
+  double guard_energy_growth_ = 10.0;
+  int guard_window_ = 1;   // check every step: O(1) unless the bound is exceeded
+  double energy0_ = 0;     // E_kin + E_elastic at t = 0
+  double work_abs_ = 0;    // sum over steps of |dW|: scale of the round-off in W_ext
+  double dt_init_ = 0;     // dt of initialize()
 
   Model model_;
   std::vector<double> u_, v_;       // displacement, velocity (all dofs)
@@ -61,6 +79,7 @@ class FemModuleBase : public floe::Module {
   double kinetic_ = 0, strain_ = 0, work_ = 0, residual_ = 1;
   double time_ = 0;                 // time of u_ (t_{n+1} after advance(n))
   std::unique_ptr<floe::FieldSeriesWriter> writer_;
+  std::string resume_fields_;       // field-writer snapshot of a restored checkpoint
 };
 
 }  // namespace floe::fem
