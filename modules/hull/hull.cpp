@@ -1,10 +1,12 @@
 #include "hull.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
 
+#include "floe/checkpoint.hpp"
 #include "lindqvist.hpp"
 
 namespace floe::hull {
@@ -180,6 +182,10 @@ void Hull::scalars(Scalars& out) const {
 }
 
 void Hull::writeOutput(const OutputRequest& r) {
+  if (!writer_.isOpen() && !resume_fields_.empty()) {
+    writer_.resume(r.dir, r.name, resume_fields_);
+    resume_fields_.clear();
+  }
   if (!writer_.isOpen()) writer_.open(r.dir, r.name);
   std::vector<double> pts = positionsAt(r.time);
   writer_.beginStep(r.time);
@@ -204,28 +210,63 @@ std::map<std::string, double> Hull::finalize() {
           {"speed_m_per_s", c_.speed}};
 }
 
+// Everything that changes after initialize(): the step counter (the hull's time), the force
+// last read (written with the fields), F and M of the last step, the contact statistics and
+// the field writer. Refused for another hull mesh or dt.
 void Hull::saveCheckpoint(const std::string& path) const {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("hull: cannot write checkpoint " + path);
-  f.precision(17);
-  f << "floe-hull-checkpoint 1\n" << steps_done_ << "\n";
-  for (const LoadStats* s : {&fx_, &resistance_}) f << s->contact_steps << " " << s->sum << " " << s->sum2 << " " << s->max << "\n";
-  for (double v : F_) f << v << " ";
-  for (double v : M_) f << v << " ";
-  f << "\n";
+  CheckpointWriter w(path, "floe-hull");
+  const std::int64_t shape[3] = {static_cast<std::int64_t>(local_.vertexCount()),
+                                 static_cast<std::int64_t>(local_.triangleCount()),
+                                 static_cast<std::int64_t>(steps_done_)};
+  w.put("shape", std::span<const std::int64_t>(shape, 3));
+  w.put("dt", dt_);
+  w.put("force_in", force_in_);
+  const double fm[6] = {F_[0], F_[1], F_[2], M_[0], M_[1], M_[2]};
+  w.put("force_moment", std::span<const double>(fm, 6));
+  const std::int64_t counts[2] = {static_cast<std::int64_t>(fx_.contact_steps),
+                                  static_cast<std::int64_t>(resistance_.contact_steps)};
+  w.put("contact_steps", std::span<const std::int64_t>(counts, 2));
+  const double stats[6] = {fx_.sum, fx_.sum2, fx_.max, resistance_.sum, resistance_.sum2, resistance_.max};
+  w.put("stats", std::span<const double>(stats, 6));
+  w.putText("fields", writer_.isOpen() ? writer_.snapshot() : resume_fields_);
+  w.commit();
 }
 
 void Hull::restoreCheckpoint(const std::string& path) {
-  std::ifstream f(path);
-  std::string tag;
-  int version = 0;
-  if (!(f >> tag >> version) || tag != "floe-hull-checkpoint" || version != 1)
-    throw std::runtime_error("hull: " + path + " is not a hull checkpoint");
-  f >> steps_done_;
-  for (LoadStats* s : {&fx_, &resistance_}) f >> s->contact_steps >> s->sum >> s->sum2 >> s->max;
-  for (double& v : F_) f >> v;
-  for (double& v : M_) f >> v;
-  if (!f) throw std::runtime_error("hull: checkpoint " + path + " is truncated");
+  CheckpointReader r(path, "floe-hull");
+  if (r.size("shape") != 3) throw std::runtime_error("hull: checkpoint " + path + " has no mesh shape");
+  std::int64_t shape[3];
+  r.get("shape", std::span<std::int64_t>(shape, 3));
+  if (shape[0] != static_cast<std::int64_t>(local_.vertexCount()) ||
+      shape[1] != static_cast<std::int64_t>(local_.triangleCount()))
+    throw std::runtime_error("hull: checkpoint " + path + " was written for a hull of " + std::to_string(shape[0]) +
+                             " vertices and " + std::to_string(shape[1]) + " triangles; this scene's hull has " +
+                             std::to_string(local_.vertexCount()) + " vertices and " +
+                             std::to_string(local_.triangleCount()) +
+                             " triangles: restart with the scene the checkpoint was written with");
+  const double dt = r.scalar("dt");
+  if (dt != dt_) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "hull: checkpoint %s was written with dt = %.17g s; this run has dt = %.17g s",
+                  path.c_str(), dt, dt_);
+    throw std::runtime_error(buf);
+  }
+  steps_done_ = static_cast<std::uint64_t>(shape[2]);
+  r.get("force_in", force_in_);
+  double fm[6];
+  r.get("force_moment", std::span<double>(fm, 6));
+  F_ = {fm[0], fm[1], fm[2]};
+  M_ = {fm[3], fm[4], fm[5]};
+  std::int64_t counts[2];
+  r.get("contact_steps", std::span<std::int64_t>(counts, 2));
+  double stats[6];
+  r.get("stats", std::span<double>(stats, 6));
+  fx_.contact_steps = static_cast<std::size_t>(counts[0]);
+  resistance_.contact_steps = static_cast<std::size_t>(counts[1]);
+  fx_.sum = stats[0], fx_.sum2 = stats[1], fx_.max = stats[2];
+  resistance_.sum = stats[3], resistance_.sum2 = stats[4], resistance_.max = stats[5];
+  if (writer_.isOpen()) writer_.close();
+  resume_fields_ = r.text("fields");
 }
 
 }  // namespace floe::hull

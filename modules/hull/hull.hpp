@@ -82,6 +82,7 @@ class Hull : public Module {
   std::array<double, 3> F_{0, 0, 0}, M_{0, 0, 0};
   LoadStats fx_, resistance_;
   FieldSeriesWriter writer_;
+  std::string resume_fields_;          // field-writer snapshot of a restored checkpoint
 };
 
 }  // namespace floe::hull

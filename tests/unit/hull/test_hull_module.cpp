@@ -141,3 +141,138 @@ TEST_CASE("hull scene errors name the key") {
   CHECK_THROWS_WITH(configure(h, "speed_knots: 3\ngeometry: stl\nstl: {file: /nonexistent/hull.stl}\n"),
                     Catch::Contains("/nonexistent/hull.stl"));
 }
+
+// ---- checkpoint / restart (issue 7 item 1)
+
+#include <cstring>
+#include <filesystem>
+
+#include "../fem/checkpoint_test_util.hpp"
+
+namespace {
+
+// Drives the hull as the orchestrator does, with a contact force that comes and goes; records
+// every value it hands out (positions, scalars) and writes fields every 4 steps.
+struct HullDriver {
+  std::string dir;
+  double dt = 0.01;
+  std::uint64_t steps = 0;
+  int index = 0;
+  std::vector<double> record;
+  void run(Hull& h, std::uint64_t from, std::uint64_t to) {
+    const std::size_t nv = h.localMesh().vertexCount();
+    for (std::uint64_t n = from; n < to; ++n) {
+      std::vector<double> f(3 * nv, 0.0);
+      if (n % 7 != 3)  // contact in most steps, not all
+        for (std::size_t i = 0; i < nv; ++i) {
+          f[3 * i] = -1e3 * (1 + std::sin(0.3 * double(n) + double(i)));
+          f[3 * i + 1] = 2e2 * std::cos(0.17 * double(n * i));
+          f[3 * i + 2] = 5e2 * std::sin(0.05 * double(n) + 0.1 * double(i));
+        }
+      h.readData("surface", "force", f);
+      StepInfo s;
+      s.step = n;
+      s.time = double(n) * dt;
+      s.dt = dt;
+      h.advance(s);
+      std::vector<double> p(3 * nv);
+      h.writeData("surface", "position", p);
+      record.insert(record.end(), p.begin(), p.end());
+      Scalars sc;
+      h.scalars(sc);
+      record.insert(record.end(), sc.values().begin(), sc.values().end());
+      if ((n + 1) % 4 == 0 || n + 1 == steps) {
+        OutputRequest r;
+        r.dir = dir;
+        r.name = "hull";
+        r.step = n + 1;
+        r.time = double(n + 1) * dt;
+        r.index = index++;
+        r.last = n + 1 == steps;
+        h.writeOutput(r);
+      }
+    }
+  }
+  void finish(Hull& h) {
+    for (const auto& [k, v] : h.finalize()) record.push_back(v);
+  }
+};
+
+void startHull(Hull& h, const std::string& yaml, double dt) {
+  configure(h, yaml);
+  h.setup();
+  (void)h.couplingMesh("surface");
+  h.initialize(dt);
+}
+
+}  // namespace
+
+TEST_CASE("hull restarts bitwise from a checkpoint (forces, statistics, fields)", "[hull][checkpoint]") {
+  namespace fs = std::filesystem;
+  const std::string yaml = "speed_knots: 3\nstart_position: [-5, 0, 0]\ncontact_threshold_N: 100\n";
+  for (std::uint64_t k : {std::uint64_t(2), std::uint64_t(13), std::uint64_t(16)}) {
+    const std::string base = cptest::freshDir("hull-" + std::to_string(k));
+    const std::string cp = base + "/hull.ckpt";
+    fs::create_directories(base + "/a");
+    fs::create_directories(base + "/b");
+    const std::uint64_t steps = 30;
+    Hull a;
+    HullDriver da;
+    da.dir = base + "/a";
+    da.steps = steps;
+    startHull(a, yaml, da.dt);
+    da.run(a, 0, k);
+    a.saveCheckpoint(cp);
+    HullDriver db = da;
+    const std::size_t mark = da.record.size();
+    da.run(a, k, steps);
+    da.finish(a);
+    fs::copy_file(base + "/a/hull_fields.h5", base + "/b/hull_fields.h5");
+    Hull b;
+    db.dir = base + "/b";
+    db.record.clear();
+    startHull(b, yaml, db.dt);
+    b.restoreCheckpoint(cp);
+    db.run(b, k, steps);
+    db.finish(b);
+    const std::vector<double> tail(da.record.begin() + static_cast<std::ptrdiff_t>(mark), da.record.end());
+    INFO("checkpoint after step " << k - 1);
+    REQUIRE(tail.size() == db.record.size());
+    REQUIRE(cptest::bitwiseEqual(tail, db.record));
+    const auto fa = cptest::datasets(base + "/a/hull_fields.h5"), fb = cptest::datasets(base + "/b/hull_fields.h5");
+    REQUIRE(fa.size() > 2);
+    REQUIRE(fa == fb);
+    CHECK(cptest::text(base + "/a/hull.xdmf") == cptest::text(base + "/b/hull.xdmf"));
+    fs::remove_all(base);
+  }
+}
+
+TEST_CASE("a hull checkpoint of another hull mesh or dt is refused with a clear message", "[hull][checkpoint]") {
+  namespace fs = std::filesystem;
+  const std::string base = cptest::freshDir("hull-refuse");
+  const std::string cp = base + "/hull.ckpt";
+  Hull a;
+  startHull(a, "speed_knots: 3\n", 0.01);
+  a.saveCheckpoint(cp);
+  {
+    Hull b;
+    startHull(b, "speed_knots: 3\nbow: {divisions: [12, 6]}\n", 0.01);
+    REQUIRE_THROWS_WITH(b.restoreCheckpoint(cp), Catch::Contains("was written for a hull of") &&
+                                                     Catch::Contains("restart with the scene"));
+  }
+  {
+    Hull b;
+    startHull(b, "speed_knots: 3\n", 0.02);
+    REQUIRE_THROWS_WITH(b.restoreCheckpoint(cp), Catch::Contains("was written with dt ="));
+  }
+  {
+    // The old text format (and any other file) is refused, not misread.
+    std::FILE* f = std::fopen((base + "/old.ckpt").c_str(), "w");
+    std::fputs("floe-hull-checkpoint 1\n0\n", f);
+    std::fclose(f);
+    Hull b;
+    startHull(b, "speed_knots: 3\n", 0.01);
+    REQUIRE_THROWS_WITH(b.restoreCheckpoint(base + "/old.ckpt"), Catch::Contains("not a readable HDF5 file"));
+  }
+  fs::remove_all(base);
+}
