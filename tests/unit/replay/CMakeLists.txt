@@ -7,4 +7,4 @@ add_dependencies(test_replay floe floe-pd floe-fem floe-fem-implicit)
 floe_add_test(test_restart_scenes SOURCES test_restart_scenes.cpp ${CMAKE_SOURCE_DIR}/tests/unit/orchestrator/helpers.cpp
               LIBS floe_orchestrator_core)
 target_include_directories(test_restart_scenes PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit/orchestrator)
-add_dependencies(test_restart_scenes floe floe-pd floe-hull)
+add_dependencies(test_restart_scenes floe floe-pd floe-hull floe-fem floe-fem-implicit)

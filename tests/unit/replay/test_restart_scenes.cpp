@@ -1,5 +1,5 @@
-// Checkpoint/restart of the physics modules through `floe` (issue 7): a PD run with cracks, and
-// PD with the hull in contact, checkpointed and resumed from their last checkpoint, give a
+// Checkpoint/restart of the physics modules through `floe` (issue 7): a PD run with cracks, PD
+// with the hull in contact, and the coupled PD-FEM beam (both FEM solvers), checkpointed and resumed from their last checkpoint, give a
 // results.h5 bitwise identical to an uninterrupted run. (The orchestrator's own test kills
 // floe with SIGKILL: tests/unit/orchestrator/test_restart.cpp.)
 #include <catch2/catch.hpp>
@@ -40,4 +40,10 @@ TEST_CASE("PD plate with a growing crack: restart is bitwise") {
 TEST_CASE("PD ice and the hull in contact: restart is bitwise") {
   checkRestart("restart-ship", "configs/ship_ice_small.yaml",
                "--set modules.hull.start_position=[0.3,0.0,0.0] --set time.steps=900 --set output.fields=300", 400);
+}
+
+TEST_CASE("coupled PD-FEM beam (explicit and implicit FEM): restart is bitwise") {
+  const std::string steps = "--set time.steps=500 --set time.stop_when.min_steps=1000000";
+  checkRestart("restart-beam", "configs/beam_pdfem.yaml", steps, 200);
+  checkRestart("restart-beam-implicit", "configs/beam_pdfem.yaml", steps + " --set modules.fem.exec=floe-fem-implicit", 200);
 }
