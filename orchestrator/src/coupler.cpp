@@ -559,6 +559,12 @@ class Coupler {
           ex->map = Mapping::identity(from.pointCount());
         } else if (ex->spec.mapping == "nearest") {
           ex->map = Mapping::nearest(rows, cols);
+        } else if (ex->spec.mapping == "projection") {
+          if (!ex->transpose)
+            throw std::runtime_error("projection distributes forces (extensive fields) to the interface segment "
+                                     "(eq. 6); " + ex->spec.from.meshKey() + " -> " + ex->spec.to.meshKey() +
+                                     " is not extensive: use cell-interpolation (eq. 9)");
+          ex->map = Mapping::projection(rows, cols);
         } else {
           ex->map = Mapping::cellInterpolation(rows, cols);
         }

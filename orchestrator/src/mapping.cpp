@@ -3,8 +3,10 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -136,22 +138,33 @@ Mapping Mapping::nearest(const MeshData& rows, const MeshData& cols) {
   return m;
 }
 
-Mapping Mapping::cellInterpolation(const MeshData& rows, const MeshData& cols) {
+namespace {
+
+struct Located {
+  int nodes_per_cell = 0;
+  std::vector<std::uint32_t> cell;        // host cell of each row point
+  std::vector<std::array<double, 3>> xi;  // its natural coordinates there
+};
+
+// The host cell and natural coordinates of every row point in the cells of `cols`.
+// `what` names the mapping in the messages. Throws naming the first point outside every cell.
+Located locate(const MeshData& rows, const MeshData& cols, const char* what) {
   int k = cols.nodesPerCell();
   if (k == 0)
-    throw std::runtime_error("cell-interpolation needs a mesh with hex8 or quad4 cells; " + cols.name + " has " +
+    throw std::runtime_error(std::string(what) + " needs a mesh with hex8 or quad4 cells; " + cols.name + " has " +
                              (cols.cell_type.empty() ? std::string("points only") : cols.cell_type));
   bool hex = k == 8;
   std::size_t ncell = cols.cells.size() / k, nr = rows.pointCount();
   for (std::int64_t id : cols.cells)
     if (id < 0 || static_cast<std::size_t>(id) >= cols.pointCount())
       throw std::runtime_error("mesh " + cols.name + ": cell node index " + std::to_string(id) + " out of range");
-  Mapping m;
-  m.cols_ = cols.pointCount();
-  m.offsets_.resize(nr + 1, 0);
-  if (nr == 0) return m;
+  Located L;
+  L.nodes_per_cell = k;
+  L.cell.assign(nr, 0);
+  L.xi.assign(nr, {0, 0, 0});
+  if (nr == 0) return L;
   if (ncell == 0)
-    throw std::runtime_error("cell-interpolation onto " + rows.name + ": mesh " + cols.name + " has no cells but " +
+    throw std::runtime_error(std::string(what) + " onto " + rows.name + ": mesh " + cols.name + " has no cells but " +
                              rows.name + " has " + std::to_string(nr) + " points");
 
   // Bucket the cells by their bounding boxes.
@@ -207,7 +220,7 @@ Mapping Mapping::cellInterpolation(const MeshData& rows, const MeshData& cols) {
           double x[3] = {0, 0, 0};
           Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
           if (hex) {
-            hex8Shape(xi, n, dn8);
+            Mapping::hex8Shape(xi, n, dn8);
             for (int a = 0; a < 8; ++a) {
               const double* q = &cols.points[3 * cols.cells[c * 8 + a]];
               for (int d = 0; d < 3; ++d) {
@@ -216,7 +229,7 @@ Mapping Mapping::cellInterpolation(const MeshData& rows, const MeshData& cols) {
               }
             }
           } else {
-            quad4Shape(xi, n, dn4);
+            Mapping::quad4Shape(xi, n, dn4);
             J(2, 2) = 1;
             for (int a = 0; a < 4; ++a) {
               const double* q = &cols.points[3 * cols.cells[c * 4 + a]];
@@ -241,12 +254,8 @@ Mapping Mapping::cellInterpolation(const MeshData& rows, const MeshData& cols) {
         bool within = true;
         for (int d = 0; d < dims2; ++d) within &= std::abs(xi[d]) <= 1 + xi_tol;
         if (!within) continue;
-        if (hex) hex8Shape(xi, n, dn8);
-        else quad4Shape(xi, n, dn4);
-        for (int a = 0; a < k; ++a) {
-          m.index_.push_back(static_cast<std::uint32_t>(cols.cells[c * k + a]));
-          m.weight_.push_back(n[a]);
-        }
+        L.cell[i] = c;
+        for (int d = 0; d < 3; ++d) L.xi[i][d] = xi[d];
         found = true;
         break;
       }
@@ -254,11 +263,194 @@ Mapping Mapping::cellInterpolation(const MeshData& rows, const MeshData& cols) {
     if (!found) {
       if (outside++ == 0) first_outside = pointStr(p);
     }
-    m.offsets_[i + 1] = static_cast<std::uint32_t>(m.index_.size());
   }
   if (outside)
     throw std::runtime_error(std::to_string(outside) + " of " + std::to_string(nr) + " points of " + rows.name +
                              " lie in no cell of " + cols.name + " (the first at " + first_outside + ")");
+  return L;
+}
+
+// Faces of the reference cells as (natural direction d, side s = -1/+1) -> local nodes, in
+// cyclic order so that a face is a quad4 (hex8) or a 2-node edge (quad4) in its own right.
+const int kHexFace[6][4] = {{0, 3, 7, 4}, {1, 2, 6, 5}, {0, 1, 5, 4}, {3, 2, 6, 7}, {0, 1, 2, 3}, {4, 5, 6, 7}};
+const int kQuadEdge[4][2] = {{0, 3}, {1, 2}, {0, 1}, {3, 2}};
+
+}  // namespace
+
+Mapping Mapping::cellInterpolation(const MeshData& rows, const MeshData& cols) {
+  Located L = locate(rows, cols, "cell-interpolation");
+  const int k = L.nodes_per_cell;
+  const std::size_t nr = rows.pointCount();
+  Mapping m;
+  m.cols_ = cols.pointCount();
+  m.offsets_.resize(nr + 1, 0);
+  double n[8], dn8[8][3], dn4[4][2];
+  for (std::size_t i = 0; i < nr; ++i) {
+    if (k == 8) hex8Shape(L.xi[i].data(), n, dn8);
+    else quad4Shape(L.xi[i].data(), n, dn4);
+    for (int a = 0; a < k; ++a) {
+      m.index_.push_back(static_cast<std::uint32_t>(cols.cells[L.cell[i] * k + a]));
+      m.weight_.push_back(n[a]);
+    }
+    m.offsets_[i + 1] = static_cast<std::uint32_t>(m.index_.size());
+  }
+  return m;
+}
+
+std::vector<std::vector<std::int64_t>> Mapping::interfaceSegment(const MeshData& rows, const MeshData& cols) {
+  Located L = locate(rows, cols, "projection");
+  const int k = L.nodes_per_cell;
+  const bool hex = k == 8;
+  const int nfaces = hex ? 6 : 4, fn = hex ? 4 : 2;
+  const std::size_t ncell = cols.cells.size() / k;
+  auto faceNodes = [&](std::size_t c, int f) {
+    std::vector<std::int64_t> v(fn);
+    for (int a = 0; a < fn; ++a) v[a] = cols.cells[c * k + (hex ? kHexFace[f][a] : kQuadEdge[f][a])];
+    return v;
+  };
+  auto faceKey = [&](std::size_t c, int f) {
+    auto v = faceNodes(c, f);
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  std::map<std::vector<std::int64_t>, std::vector<std::pair<std::size_t, int>>> faces;
+  for (std::size_t c = 0; c < ncell; ++c)
+    for (int f = 0; f < nfaces; ++f) faces[faceKey(c, f)].push_back({c, f});
+  std::vector<std::vector<std::uint32_t>> in_cell(ncell);
+  for (std::size_t i = 0; i < L.cell.size(); ++i) in_cell[L.cell[i]].push_back(static_cast<std::uint32_t>(i));
+
+  // A boundary face F of the interface cells (a face of one cell only) is on the segment when
+  // the embedded points lie against it: in the column of cells from F straight through to the
+  // opposite boundary face (crossing each cell from a face to the opposite one), the gap
+  // between F and the nearest point is smaller than the gap at the other end. A free surface
+  // (points spread evenly from side to side) and the face towards the FEM interior (the far
+  // end of the embedded layers) are not.
+  std::vector<std::vector<std::int64_t>> segment;
+  for (const auto& [key, owners] : faces) {
+    if (owners.size() != 1) continue;
+    std::size_t c = owners[0].first;
+    int f = owners[0].second;
+    double tmin = std::numeric_limits<double>::infinity(), tmax = -tmin;
+    std::size_t len = 0;
+    for (std::size_t guard = 0; guard <= ncell; ++guard) {
+      const int d = f / 2;
+      const double s = f % 2 ? 1.0 : -1.0;  // side of the entry face
+      for (std::uint32_t i : in_cell[c]) {
+        const double t = static_cast<double>(len) + 0.5 * (1.0 - s * L.xi[i][d]);
+        tmin = std::min(tmin, t);
+        tmax = std::max(tmax, t);
+      }
+      ++len;
+      const int exit = f ^ 1;  // the opposite face
+      const auto& across = faces.at(faceKey(c, exit));
+      if (across.size() < 2) break;
+      const auto& next = across[0].first == c ? across[1] : across[0];
+      c = next.first;
+      f = next.second;
+    }
+    if (!(tmin <= tmax)) continue;  // no point in this column
+    const double gap_here = tmin, gap_far = static_cast<double>(len) - tmax;
+    if (gap_here < gap_far - 1e-6) segment.push_back(faceNodes(owners[0].first, owners[0].second));
+  }
+  if (segment.empty())
+    throw std::runtime_error("no interface segment in " + cols.name + ": the points of " + rows.name +
+                             " lie against no boundary face of its cells (in every direction they are as far from"
+                             " one side of the cells as from the other, e.g. embedded layers that fill the"
+                             " interface elements); the segment is the side the embedded layers start from, so"
+                             " the interface elements must reach deeper into the FEM than the layers");
+  return segment;
+}
+
+Mapping Mapping::projection(const MeshData& rows, const MeshData& cols) {
+  const auto segment = interfaceSegment(rows, cols);
+  const bool hex = cols.nodesPerCell() == 8;
+  const std::size_t nr = rows.pointCount();
+  Mapping m;
+  m.cols_ = cols.pointCount();
+  m.offsets_.resize(nr + 1, 0);
+  // Bounding boxes of the faces, to skip those that cannot be nearer than the best so far.
+  std::vector<std::array<double, 6>> fbox(segment.size());
+  for (std::size_t f = 0; f < segment.size(); ++f) {
+    auto& b = fbox[f];
+    b = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+         std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+         -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    for (std::int64_t id : segment[f])
+      for (int d = 0; d < 3; ++d) {
+        b[d] = std::min(b[d], cols.points[3 * id + d]);
+        b[3 + d] = std::max(b[3 + d], cols.points[3 * id + d]);
+      }
+  }
+  for (std::size_t i = 0; i < nr; ++i) {
+    const double* p = &rows.points[3 * i];
+    double best = std::numeric_limits<double>::infinity();
+    double best_w[4] = {0, 0, 0, 0};
+    std::size_t best_f = 0;
+    for (std::size_t f = 0; f < segment.size(); ++f) {
+      double lb = 0;
+      for (int d = 0; d < 3; ++d) {
+        const double e = std::max({fbox[f][d] - p[d], p[d] - fbox[f][3 + d], 0.0});
+        lb += e * e;
+      }
+      if (lb > best) continue;
+      const double* X[4];
+      for (std::size_t a = 0; a < segment[f].size(); ++a) X[a] = &cols.points[3 * segment[f][a]];
+      double w[4] = {0, 0, 0, 0}, x[3] = {0, 0, 0};
+      if (!hex) {  // edge X0-X1: the closest point, clamped to the edge
+        double num = 0, den = 0;
+        for (int d = 0; d < 3; ++d) {
+          num += (p[d] - X[0][d]) * (X[1][d] - X[0][d]);
+          den += (X[1][d] - X[0][d]) * (X[1][d] - X[0][d]);
+        }
+        const double t = std::clamp(den > 0 ? num / den : 0.0, 0.0, 1.0);
+        w[0] = 1 - t;
+        w[1] = t;
+      } else {  // bilinear face: Gauss-Newton for the closest point, clamped to [-1, 1]^2
+        double a[2] = {0, 0}, dn[4][2];
+        for (int it = 0; it < 50; ++it) {
+          quad4Shape(a, w, dn);
+          double r[3] = {0, 0, 0}, J[3][2] = {{0, 0}, {0, 0}, {0, 0}};
+          for (int q = 0; q < 4; ++q)
+            for (int d = 0; d < 3; ++d) {
+              r[d] += w[q] * X[q][d];
+              J[d][0] += dn[q][0] * X[q][d];
+              J[d][1] += dn[q][1] * X[q][d];
+            }
+          for (int d = 0; d < 3; ++d) r[d] -= p[d];
+          double A00 = 0, A01 = 0, A11 = 0, b0 = 0, b1 = 0;
+          for (int d = 0; d < 3; ++d) {
+            A00 += J[d][0] * J[d][0];
+            A01 += J[d][0] * J[d][1];
+            A11 += J[d][1] * J[d][1];
+            b0 += J[d][0] * r[d];
+            b1 += J[d][1] * r[d];
+          }
+          const double det = A00 * A11 - A01 * A01;
+          if (!(std::abs(det) > 0)) break;
+          const double da0 = (A11 * b0 - A01 * b1) / det, da1 = (A00 * b1 - A01 * b0) / det;
+          const double n0 = std::clamp(a[0] - da0, -1.0, 1.0), n1 = std::clamp(a[1] - da1, -1.0, 1.0);
+          const bool done = std::abs(n0 - a[0]) + std::abs(n1 - a[1]) < 1e-14;
+          a[0] = n0;
+          a[1] = n1;
+          if (done) break;
+        }
+        quad4Shape(a, w, dn);
+      }
+      for (std::size_t q = 0; q < segment[f].size(); ++q)
+        for (int d = 0; d < 3; ++d) x[d] += w[q] * X[q][d];
+      const double dist = (x[0] - p[0]) * (x[0] - p[0]) + (x[1] - p[1]) * (x[1] - p[1]) + (x[2] - p[2]) * (x[2] - p[2]);
+      if (dist < best) {
+        best = dist;
+        best_f = f;
+        std::copy(w, w + 4, best_w);
+      }
+    }
+    for (std::size_t q = 0; q < segment[best_f].size(); ++q) {
+      m.index_.push_back(static_cast<std::uint32_t>(segment[best_f][q]));
+      m.weight_.push_back(best_w[q]);
+    }
+    m.offsets_[i + 1] = static_cast<std::uint32_t>(m.index_.size());
+  }
   return m;
 }
 

@@ -32,6 +32,17 @@ class Mapping {
   // Each row point takes the shape-function interpolation (eq. 9) of the column mesh's cell
   // that contains it. Throws std::runtime_error naming the first point outside every cell.
   static Mapping cellInterpolation(const MeshData& rows, const MeshData& cols);
+  // The paper's eq. 6 as written: each row point (embedded PD point) is projected onto the
+  // nearest face of the interface segment (edge for quad4) and takes that face's shape
+  // functions at the projection, N_i(xi', eta', psi'); nodes off the segment get nothing.
+  // Rows sum to one, so the transpose preserves the total force, but not the virtual work
+  // (nor the moment) of the embedded points' forces. Meant for forces (applyTranspose).
+  // Throws like cellInterpolation for points outside every cell, and if no segment is found.
+  static Mapping projection(const MeshData& rows, const MeshData& cols);
+  // The interface segment of projection(): the boundary faces of the cells of `cols` (faces of
+  // one cell only) that the row points lie against (see mapping.cpp), as node lists (4 for a
+  // hex8 face in cyclic order, 2 for a quad4 edge).
+  static std::vector<std::vector<std::int64_t>> interfaceSegment(const MeshData& rows, const MeshData& cols);
 
   std::size_t rows() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   std::size_t cols() const { return cols_; }

@@ -187,7 +187,7 @@ Scene SceneFile::parse() const {
       ex.path = x.path();
       ex.from = parseRef(x.string("from"), x.keyPath("from"), *this);
       ex.to = parseRef(x.string("to"), x.keyPath("to"), *this);
-      ex.mapping = x.choice("mapping", "identity", {"identity", "nearest", "cell-interpolation"});
+      ex.mapping = x.choice("mapping", "identity", {"identity", "nearest", "cell-interpolation", "projection"});
       if (x.has("report")) {
         Params r = x.child("report");
         ex.report = r.string("name");

@@ -1,8 +1,10 @@
 // Mappings: linear fields are interpolated exactly by hex8 and quad4 cells (also distorted
-// ones); the conservative transpose preserves total force and virtual work to 1e-12 relative.
+// ones); the conservative transpose preserves total force and virtual work to 1e-12 relative;
+// the projection onto the interface segment preserves the total force only.
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "mapping.hpp"
@@ -172,4 +174,149 @@ TEST_CASE("identity mapping copies", "[mapping]") {
   std::vector<double> a{1, 2, 3, 4, 5, 6, 7, 8}, b(8);
   m.apply(a, b, 2);
   CHECK(a == b);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Projection onto the interface segment (the paper's eq. 6 as written) against the transpose of
+// the eq. 9 interpolation. The beam's interface in cell units: hex8 cells x in [0, nx], 2 x 2
+// in y, z, with 3 layers of embedded points at spacing 1/4 against the face x = nx (the PD
+// side), as in configs/beam_pdfem.yaml (1 cell; 2 cells at the coarse dx = 0.5 mm, spacing 1/2).
+namespace {
+
+MeshData embeddedLayers(int nx, double h) {
+  MeshData m;
+  m.name = "pd/embedded";
+  const int nyz = static_cast<int>(std::lround(2 / h));
+  for (int l = 0; l < 3; ++l)
+    for (int k = 0; k < nyz; ++k)
+      for (int j = 0; j < nyz; ++j) {
+        m.points.push_back(nx - (l + 0.5) * h);
+        m.points.push_back((j + 0.5) * h);
+        m.points.push_back((k + 0.5) * h);
+      }
+  return m;
+}
+
+struct Balance {
+  double force[3], work_transpose, work_projection, work_points, moment_y_points, moment_y_transpose,
+      moment_y_projection;
+};
+
+// Forces f on the points (a bending-like field: f_x ~ (z - 1), f_z = -1/n each), nodal
+// displacements u of a bending mode (u_x = -(z - 1) x, u_z = x^2 / 2).
+Balance compare(const MeshData& cells, const MeshData& pts) {
+  Mapping t = Mapping::cellInterpolation(pts, cells), p = Mapping::projection(pts, cells);
+  const std::size_t np = pts.pointCount(), nn = cells.pointCount();
+  std::vector<double> f(3 * np), u(3 * nn), up(3 * np), ft(3 * nn), fp(3 * nn);
+  for (std::size_t i = 0; i < np; ++i) {
+    f[3 * i + 0] = (pts.points[3 * i + 2] - 1) / np;
+    f[3 * i + 1] = 0.1 / np;
+    f[3 * i + 2] = -1.0 / np;
+  }
+  for (std::size_t a = 0; a < nn; ++a) {
+    const double* x = &cells.points[3 * a];
+    u[3 * a + 0] = -(x[2] - 1) * x[0];
+    u[3 * a + 1] = 0;
+    u[3 * a + 2] = 0.5 * x[0] * x[0];
+  }
+  t.apply(u, up, 3);
+  t.applyTranspose(f, ft, 3);
+  p.applyTranspose(f, fp, 3);
+  Balance b{};
+  for (int c = 0; c < 3; ++c) {
+    double s = 0, st = 0, sp = 0;
+    for (std::size_t i = 0; i < np; ++i) s += f[3 * i + c];
+    for (std::size_t a = 0; a < nn; ++a) {
+      st += ft[3 * a + c];
+      sp += fp[3 * a + c];
+    }
+    CHECK(std::abs(st - s) <= 1e-14);
+    CHECK(std::abs(sp - s) <= 1e-14);
+    b.force[c] = s;
+  }
+  auto my = [](const double* x, const double* fv) { return (x[2] - 1) * fv[0] - x[0] * fv[2]; };  // about (0, *, 1)
+  for (std::size_t i = 0; i < np; ++i) {
+    b.work_points += f[3 * i] * up[3 * i] + f[3 * i + 2] * up[3 * i + 2];
+    b.moment_y_points += my(&pts.points[3 * i], &f[3 * i]);
+  }
+  for (std::size_t a = 0; a < nn; ++a) {
+    b.work_transpose += ft[3 * a] * u[3 * a] + ft[3 * a + 2] * u[3 * a + 2];
+    b.work_projection += fp[3 * a] * u[3 * a] + fp[3 * a + 2] * u[3 * a + 2];
+    b.moment_y_transpose += my(&cells.points[3 * a], &ft[3 * a]);
+    b.moment_y_projection += my(&cells.points[3 * a], &fp[3 * a]);
+  }
+  return b;
+}
+
+}  // namespace
+
+TEST_CASE("projection: the segment is the face the embedded layers lie against", "[mapping][projection]") {
+  std::mt19937 rng(8);
+  for (int nx : {1, 2}) {
+    MeshData cells = grid(nx, 2, 2, 0.0, rng);
+    MeshData pts = embeddedLayers(nx, nx == 1 ? 0.25 : 0.5);
+    auto seg = Mapping::interfaceSegment(pts, cells);
+    CHECK(seg.size() == 4);  // the 2 x 2 faces at x = nx, not the free faces y, z = 0, 2 nor x = 0
+    for (const auto& face : seg) {
+      REQUIRE(face.size() == 4);
+      for (std::int64_t id : face) CHECK(cells.points[3 * id] == nx);
+    }
+    Mapping p = Mapping::projection(pts, cells);
+    // Every force lands on the segment's nodes: none on x < nx.
+    std::vector<double> f(pts.pointCount(), 1.0), fn(cells.pointCount());
+    p.applyTranspose(f, fn, 1);
+    double on = 0;
+    for (std::size_t a = 0; a < cells.pointCount(); ++a) {
+      if (cells.points[3 * a] < nx) CHECK(fn[a] == 0.0);
+      else on += fn[a];
+    }
+    CHECK(on == Approx(static_cast<double>(pts.pointCount())).epsilon(1e-14));
+  }
+  SECTION("points on the segment itself: projection = interpolation") {
+    MeshData cells = grid(1, 2, 2, 0.0, rng), pts = embeddedLayers(1, 0.25);
+    for (std::size_t i = 0; i < pts.pointCount(); ++i)
+      if (pts.points[3 * i] > 0.8) pts.points[3 * i] = 1.0;  // the layer nearest the face, moved onto it
+    Mapping p = Mapping::projection(pts, cells), t = Mapping::cellInterpolation(pts, cells);
+    std::vector<double> u(cells.pointCount()), a(pts.pointCount()), b(pts.pointCount());
+    for (std::size_t i = 0; i < u.size(); ++i) u[i] = std::cos(1.0 + i);
+    p.apply(u, a, 1);
+    t.apply(u, b, 1);
+    for (std::size_t i = 0; i < pts.pointCount(); ++i)
+      if (pts.points[3 * i] == 1.0) CHECK(a[i] == Approx(b[i]).margin(1e-14));
+  }
+  SECTION("quad4 (the plate): the edge the layers lie against") {
+    MeshData cells = grid(8, 1, 0, 0.0, rng), pts;
+    pts.name = "pd/embedded";
+    for (int l = 0; l < 3; ++l)
+      for (int i = 0; i < 200; ++i) pts.points.insert(pts.points.end(), {(i + 0.5) * 0.04, (l + 0.5) * 0.04, 0.0});
+    auto seg = Mapping::interfaceSegment(pts, cells);
+    CHECK(seg.size() == 8);
+    for (const auto& e : seg)
+      for (std::int64_t id : e) CHECK(cells.points[3 * id + 1] == 0.0);
+  }
+  SECTION("no segment: points spread evenly through the cells") {
+    MeshData cells = grid(1, 2, 2, 0.0, rng), pts = embeddedLayers(1, 0.25);
+    for (std::size_t i = 0; i < pts.pointCount(); ++i) pts.points[3 * i] = 0.5;
+    CHECK_THROWS_WITH(Mapping::projection(pts, cells), Catch::Contains("no interface segment in fem/interface"));
+  }
+}
+
+TEST_CASE("projection vs transpose: both keep the total force; only the transpose keeps the virtual work",
+          "[mapping][projection]") {
+  std::mt19937 rng(9);
+  for (int nx : {1, 2}) {
+    MeshData cells = grid(nx, 2, 2, 0.0, rng), pts = embeddedLayers(nx, nx == 1 ? 0.25 : 0.5);
+    Balance b = compare(cells, pts);
+    std::printf("projection vs transpose, %d cell(s) deep: force (%.3g, %.3g, %.3g) kept by both; virtual work "
+                "points %.6f, transpose %.6f, projection %.6f; moment about y points %.6f, transpose %.6f, "
+                "projection %.6f\n",
+                nx, b.force[0], b.force[1], b.force[2], b.work_points, b.work_transpose, b.work_projection,
+                b.moment_y_points, b.moment_y_transpose, b.moment_y_projection);
+    CHECK(b.work_transpose == Approx(b.work_points).epsilon(1e-13));
+    CHECK(std::abs(b.work_projection - b.work_points) > 0.01 * std::abs(b.work_points));
+    // The transpose keeps the moment too (rotations are linear fields, reproduced exactly);
+    // the projection moves each z-force to x = nx, adding -f_z (nx - x_p) to the moment.
+    CHECK(b.moment_y_transpose == Approx(b.moment_y_points).epsilon(1e-13));
+    CHECK(std::abs(b.moment_y_projection - b.moment_y_points) > 0.01 * std::abs(b.moment_y_points));
+  }
 }
