@@ -47,6 +47,9 @@ modules:
     # instead of +0.6 % (docs/coupling.md).
     embedded_bond_weight: 0.5
     regions: [{min: [4.0e-3, 0, 0], max: [8.0e-3, 2.0e-3, 2.0e-3]}]
+    # 3 layers (= delta), the paper's. The PD surface correction reads the back face of this zone
+    # as a free surface; 6 layers (2 delta, x from 2.5 mm, interface elements from 2 mm) avoid
+    # that: -1.15 % instead of +0.58 % here, +2.1 % instead of +5.8 % at dx = 0.5 mm (docs/coupling.md).
     embedded: [{min: [3.25e-3, 0, 0], max: [4.0e-3, 2.0e-3, 2.0e-3]}]
     # 0.64 N on the last particle layer (64 particles of dx^3 = 1e-9 m^3): -6.4e8 N/m^3.
     body_force: [{min: [7.75e-3, 0, 0], max: [8.0e-3, 2.0e-3, 2.0e-3], value: [0, 0, -6.4e8]}]
@@ -62,6 +65,9 @@ exchanges:
     mapping: cell-interpolation
   - from: pd/embedded.force
     to: fem/interface.force
+    # The exact transpose of eq. 9 (total force and virtual work kept). `projection` instead: the
+    # paper's eq. 6 as written, each force to the face x = 4 mm it projects onto (total force
+    # kept, virtual work not): tip +4.0 % instead of +0.6 % (docs/coupling.md).
     mapping: cell-interpolation
     report: {name: coupling_force_N, component: z}   # total z-force received by the FEM nodes
 time:

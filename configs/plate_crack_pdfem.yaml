@@ -17,6 +17,9 @@ modules:
     formulation: incompatible
     thickness: 1.0e-3
     material: {E: 192.0e9, nu: 0.3333, rho: 8000}
+    # The paper's 16 quads of 6.25 mm per region. They pass the edge load to the strip too early
+    # (first broken bond at step 170, PD only 220): half-way (steps 350-400) the tips are 3 dx
+    # ahead; divisions [32, 8, 1] keep them within 2 dx throughout (docs/coupling.md).
     mesh:
       boxes:
         - {origin: [-0.025, 0.0125, 0], size: [0.05, 0.0125, 0], divisions: [8, 2, 1]}

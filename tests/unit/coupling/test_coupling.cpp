@@ -67,21 +67,27 @@ std::vector<double> column(const fs::path& h5, const std::string& name) {
   return floe::test::readDataset(h5.string(), name);  // throws, naming the file and dataset
 }
 
-// The coarse resolution of configs/studies/beam.yaml: dx = 0.5 mm, 8 interface elements.
+// The coarse resolution: dx = 0.5 mm (the beam 4 particles deep), delta = 3 dx = 1.5 mm, with
+// the embedded zone 2 delta deep (6 layers, x = 1.25 ... 3.75 mm), not delta: the surface
+// correction of the real particles next to the interface then sees complete embedded
+// neighbourhoods instead of the zone's artificial back face (3 layers: +5.8 %; docs/coupling.md).
+// All 16 elements are interface elements, so that the projection finds its segment at x = 4 mm
+// (with elements x in [1, 4] mm only, the 6 layers would fill them evenly).
 const char* kCoarse =
     "--set modules.pd.dx=5e-4 "
-    "--set 'modules.pd.embedded=[{min: [2.5e-3, 0, 0], max: [4.0e-3, 2.0e-3, 2.0e-3]}]' "
-    "--set 'modules.fem.interface={box: {min: [2.0e-3, 0, 0], max: [4.0e-3, 2.0e-3, 2.0e-3]}}' "
+    "--set 'modules.pd.embedded=[{min: [1.0e-3, 0, 0], max: [4.0e-3, 2.0e-3, 2.0e-3]}]' "
+    "--set 'modules.fem.interface={box: {min: [0, 0, 0], max: [4.0e-3, 2.0e-3, 2.0e-3]}}' "
     "--set 'modules.pd.body_force=[{min: [7.5e-3, 0, 0], max: [8.0e-3, 2.0e-3, 2.0e-3], value: [0, 0, -3.2e8]}]' "
     "--set 'modules.pd.probe={min: [7.5e-3, 0.7e-3, 0.7e-3], max: [8.0e-3, 1.3e-3, 1.3e-3], component: z, "
     "extrapolate_x: 8.0e-3}'";
 
 }  // namespace
 
-// Tolerance 7 %, not the issue's 5 %: the PD-FEM beam at dx = 0.5 mm is measured 5.8 % softer
-// than the converged 3D answer (the bond-based PD half, 4 particles deep, is soft: PD alone is
-// 29 % soft there); +0.6 % at the scene's dx = 0.25 mm. docs/coupling.md has the numbers.
-TEST_CASE("coupled beam at dx = 0.5 mm through floe: within 7 % of the 3D reference", "[coupling][scene]") {
+// The issue's 5 %: measured +2.1 % (docs/coupling.md). With the projection force mapping
+// (mapping: projection, the paper's eq. 6 as written) the same beam is softer: the z-forces of
+// the embedded points act at the interface face instead of where the points are, which adds
+// bending moment; the total force is the same.
+TEST_CASE("coupled beam at dx = 0.5 mm through floe: within 5 % of the 3D reference", "[coupling][scene]") {
   if (!haveFloe()) {
     WARN("floe or a module not built; scene test not run");
     return;
@@ -94,8 +100,20 @@ TEST_CASE("coupled beam at dx = 0.5 mm through floe: within 7 % of the 3D refere
   std::printf("beam_pdfem dx = 0.5 mm: tip %.5e (%.2f %%), coupling force %.5f N, %g steps\n", tip,
               100 * (tip - kReference) / kReference, force, jsonNumber(r.summary, "steps"));
   CHECK(r.summary.find("\"stopped_by\": \"stop_when\"") != std::string::npos);
-  CHECK(tip == Approx(kReference).epsilon(0.07));
+  CHECK(tip == Approx(kReference).epsilon(0.05));
   CHECK(force == Approx(-0.64).epsilon(0.02));
+
+  SECTION("projection instead of the transpose: same total force, another tip deflection") {
+    Run p = floeRun("coarse_projection", std::string(kCoarse) + " --set exchanges.1.mapping=projection");
+    INFO(p.log);
+    REQUIRE(p.rc == 0);
+    const double tip_p = jsonNumber(p.summary, "tip_deflection_m");
+    const double force_p = jsonNumber(p.summary, "coupling_force_N");
+    std::printf("  with mapping: projection: tip %.5e (%.2f %%), coupling force %.5f N\n", tip_p,
+                100 * (tip_p - kReference) / kReference, force_p);
+    CHECK(force_p == Approx(-0.64).epsilon(0.02));
+    CHECK(std::abs(tip_p - tip) > 0.01 * std::abs(tip));
+  }
 }
 
 TEST_CASE("a mis-placed interface is an error that names the exchange", "[coupling][scene]") {
@@ -116,6 +134,17 @@ TEST_CASE("a mis-placed interface is an error that names the exchange", "[coupli
     CHECK(r.rc == 1);
     CHECK_THAT(r.log, Catch::Contains("exchanges.0") && Catch::Contains("fem/interface"));
   }
+}
+
+TEST_CASE("projection is for forces: on the displacement exchange it is an error", "[coupling][scene]") {
+  if (!haveFloe()) {
+    WARN("floe or a module not built; scene test not run");
+    return;
+  }
+  Run r = floeRun("projection_displacement", "--set exchanges.0.mapping=projection");
+  INFO(r.log);
+  CHECK(r.rc == 1);
+  CHECK_THAT(r.log, Catch::Contains("exchanges.0.mapping") && Catch::Contains("use cell-interpolation"));
 }
 
 TEST_CASE("force balance: the forces PD sends equal those FEM receives, every step", "[coupling][scene]") {
