@@ -251,8 +251,9 @@ class Coupler {
       for (Link* l : pending) {
         std::string st = l->child.poll();
         if (!st.empty()) {
-          // It may have said why before it went: look for its ERROR briefly.
-          drainErrorsFrom(*l);
+          // Its reply (a module exits right after FINALIZE) or its ERROR may still be on the
+          // way: look for them briefly before calling it a failure.
+          if (drainReplies(pending, *l, sink)) break;  // (pending changed: look again)
           moduleFailed(*l, st);
         }
         double waited = std::chrono::duration<double>(Clock::now() - l->asked).count();
@@ -262,18 +263,30 @@ class Coupler {
     }
   }
 
-  void drainErrorsFrom(Link& l) {
+  // After `l` exited: the replies still on the way from the pending modules (a module exits
+  // right after its FINALIZE reply) are taken as await() would; true when that of `l` came.
+  // An ERROR (it may have said why before it went) is reported.
+  template <class Sink>
+  bool drainReplies(std::vector<Link*>& pending, Link& l, Sink&& sink) {
     auto until = Clock::now() + std::chrono::milliseconds(200);
     while (Clock::now() < until) {
       std::optional<InMessage> msg;
       try {
         msg = receiveMessage(router_, true, 20);
       } catch (...) {
-        return;
+        return false;
       }
-      if (msg && msg->peer == l.spec.name && msg->header.type == static_cast<std::uint16_t>(Type::Error))
-        moduleError(l, msg->header);
+      if (!msg) continue;
+      Link* from = byName(msg->peer);
+      if (!from) continue;
+      if (msg->header.type == static_cast<std::uint16_t>(Type::Error)) moduleError(*from, msg->header);
+      auto it = std::find(pending.begin(), pending.end(), from);
+      if (it == pending.end() || msg->header.type != from->expect) continue;
+      pending.erase(it);
+      sink(*from, std::move(*msg));
+      if (from == &l) return true;
     }
+    return false;
   }
 
   // ---------------------------------------------------------------- start-up
