@@ -19,9 +19,6 @@ modules:
     exec: floe-fem
     analysis: dynamic
     damping: {type: mass, alpha: 5.6e4}
-    # The energy-growth guard reads the first arrival of the load from PD (energy from ~0)
-    # as an instability; off here (the stop criterion checks finiteness).
-    guard: {energy_growth: 1.0e30}
     element: hex8
     formulation: incompatible
     material: {E: 1.0e9, nu: 0.25, rho: 900}

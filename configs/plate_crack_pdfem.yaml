@@ -28,9 +28,6 @@ modules:
       - {face: ymax, value: [0, 20.0, 0], components: y}
       - {face: ymin, value: [0, -20.0, 0], components: y}
     interface: {box: {min: [-0.025, -0.016, 0], max: [0.025, 0.016, 0]}}
-    # The energy-growth guard reads the first arrival of the waves from PD (energy from ~0)
-    # as an instability; off here.
-    guard: {energy_growth: 1.0e30}
   pd:
     exec: floe-pd
     dimension: 2
@@ -51,7 +48,6 @@ modules:
     precracks:
       - {from: [-0.005, 0.0], to: [0.005, 0.0]}
     crack_tip: {line_y: 0.0, damage_threshold: 0.35}
-    guard: {energy_growth: 1.0e30}   # as for the FEM: the load arrives through the interface
 exchanges:
   - from: fem/interface.displacement
     to: pd/embedded.displacement
