@@ -5,7 +5,8 @@ ice_force_{x,y,z}_N and, when present, PD's contact_force_x_N) and writes a PNG.
     /usr/bin/python3 tools/plot_ice_load.py OUT_DIR [--hull hull] [--out OUT_DIR/ice_load.png]
 
 Fx is the force of the ice on the hull along x (negative = resistance against the motion in +x).
-Also prints mean / max / std of -Fx over the steps with contact. Uses python3-numpy, -h5py, -matplotlib.
+Also prints mean / max / std of -Fx over the records with contact, and the time average of -Fx
+from the first contact to the end (time_averaged_resistance_N: compare this with Lindqvist). Uses python3-numpy, -h5py, -matplotlib.
 """
 import argparse
 import json
@@ -53,8 +54,17 @@ def main():
     if contact.any():
         r = -fx[contact]
         title += f": resistance -Fx mean {r.mean()/1e3:.1f} kN, max {r.max()/1e3:.1f} kN, std {r.std()/1e3:.1f} kN"
-        print(json.dumps({"records_with_contact": int(contact.sum()), "mean_resistance_N": float(r.mean()),
-                          "max_resistance_N": float(r.max()), "std_resistance_N": float(r.std())}))
+        # Time average over the interaction (first contact to the end, steps without contact
+        # count as zero): the paper's "average ice force during the period of ship-ice
+        # interaction", the quantity to set beside Lindqvist's resistance.
+        i0 = int(np.argmax(contact))
+        ta = float(-fx[i0:].mean())
+        title += f"; time-averaged from first contact {ta/1e3:.1f} kN"
+        print(json.dumps({"records": int(len(fx)), "records_with_contact": int(contact.sum()),
+                          "first_contact_s": float(t[i0]),
+                          "mean_resistance_N": float(r.mean()),
+                          "max_resistance_N": float(r.max()), "std_resistance_N": float(r.std()),
+                          "time_averaged_resistance_N": ta}))
     ax.set_title(title, fontsize=9)
     ax.grid(alpha=0.3)
     ax.legend()
