@@ -129,9 +129,10 @@ void Model::step(std::uint64_t n, double dt, const double* adr_global) {
   computeForces(cfg_.energy);
   const bool past = !first_step_;  // no interval before t_0
   double wa = 0;                   // A: f^n . du^{n-1} (x 1/2 dt V below where it is a velocity)
-  // Coupling: the embedded particles moved by emb_du_ before this step, against f^n now.
+  // Coupling: the embedded particles moved by emb_du_ before this step, against f^n now
+  // (at step 0 too: a displacement that reaches them before t_0 is work, as at any step).
   double we = 0;
-  for (std::size_t p = 0; past && p < embedded_sites_.size(); ++p)
+  for (std::size_t p = 0; p < embedded_sites_.size(); ++p)
     for (int d = 0; d < 3; ++d) we -= f_[d][embedded_sites_[p]] * emb_du_[3 * p + d];
   // Bond forces on the prescribed components (their motion's work, in integrate()).
   for (std::size_t i = 0; i < prescribed_.size(); ++i)
