@@ -5,13 +5,19 @@
 //    number of steps with "dt above the stable limit?";
 //  - PD horizon 2 dx .. 5 dx and dx from 1e-4 m to 2 m: stable, energy conserved, and the
 //    stable dt scales with dx (eq. 14: dt = dx * const for a fixed horizon factor);
+//  - the coupled beam (configs/beam_pdfem.yaml) with the FEM's E at 1, 10, 100, 1000 x PD's;
+//  - ship_ice_small (configs/ship_ice_small.yaml, shortened): ice 0.25 .. 3 m thick, ship 1 .. 15
+//    kn, contact stiffness csh_factor 1 .. 100 (the stable dt must follow the contact spring);
 // Each case prints one line "| case | outcome | error | run time |" (the docs' table).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <regex>
+#include <utility>
+#include <vector>
 
 #include "helpers.hpp"
 
@@ -81,6 +87,17 @@ struct Run {
   std::string out;
   std::string summary;
 };
+
+// A shipped scene (configs/...) with --set overrides.
+Run runFile(const std::string& tag, const std::string& scene_file, const std::string& sets) {
+  static int counter = 0;
+  Run x;
+  const std::string dir = tempDir("stiff-" + tag + "-" + std::to_string(counter++));
+  x.out = dir + "/out";
+  x.r = sh("timeout -s KILL 60 " + bin("floe") + " run " + source(scene_file) + " --out " + x.out + " --quiet " + sets);
+  x.summary = readFile(x.out + "/summary.json");
+  return x;
+}
 
 Run run(const std::string& tag, const std::string& scene, const std::string& sets) {
   static int counter = 0;
@@ -229,5 +246,266 @@ TEST_CASE("an overflowing load is stopped at once, naming module, step and the n
     CHECK(at < 5);
     row("pd, body force 1e300 N/m^3", "stopped at step " + std::to_string(at) + " (non-finite, particle named)", "-",
         x.r.seconds);
+  }
+}
+
+namespace {
+
+std::string sets(const std::vector<std::string>& kv) {
+  std::string s;
+  for (const auto& x : kv) s += " --set " + x;
+  return s;
+}
+
+// "floe: dt = ... (auto: 0.9 x fem)": the module that sets the dt.
+std::string dtSetBy(const std::string& output) {
+  std::smatch m;
+  if (std::regex_search(output, m, std::regex("\\(auto: [0-9.]+ x ([a-z_]+)\\)"))) return m[1];
+  if (output.find("(given)") != std::string::npos) return "given";
+  return "?";
+}
+
+// Ship-ice runs: first record with contact, steps with contact, pre-contact rest, and the
+// contact's depth into the radius (F = c_sh (1 - s/r) V^2: F_max / (c_sh V^2) = depth / r).
+struct ShipStats {
+  int first_contact = -1;
+  int contact_steps = 0;
+  double ke_before = 0;  // max K before the first contact [J]
+  double ke_max = 0;
+  bool finite = true;
+};
+
+ShipStats shipStats(const Run& x) {
+  ShipStats s;
+  const std::string h5 = x.out + "/results.h5";
+  auto pairs = readDataset(h5, "/pd/contact_pairs");
+  auto ke = readDataset(h5, "/pd/kinetic_energy");
+  for (const char* n : {"/hull/ice_force_x_N", "/hull/ice_force_y_N", "/hull/ice_force_z_N", "/pd/contact_force_x_N"})
+    for (double v : readDataset(h5, n)) s.finite = s.finite && std::isfinite(v);
+  for (std::size_t i = 0; i < pairs.size() && i < ke.size(); ++i) {
+    s.finite = s.finite && std::isfinite(ke[i]);
+    if (pairs[i] > 0) {
+      if (s.first_contact < 0) s.first_contact = static_cast<int>(i);
+      ++s.contact_steps;
+    }
+    if (s.first_contact < 0) s.ke_before = std::max(s.ke_before, ke[i]);
+    s.ke_max = std::max(s.ke_max, ke[i]);
+  }
+  return s;
+}
+
+// PD micromodulus 3D (c = 18K/(pi delta^4), K = E/(3(1-2nu)), delta = 3 dx) of the ship ice
+// (E = 6.83 GPa, nu = 0.25) times csh_factor, times V^2 = dx^6: the contact force at s = 0.
+double cshV2(double dx, double csh_factor) {
+  const double K = 6.83e9 / (3 * (1 - 2 * 0.25)), delta = 3 * dx;
+  return csh_factor * 18 * K / (M_PI * std::pow(delta, 4)) * std::pow(dx, 6);
+}
+
+// Contact stable dt reported by PD: sqrt(m / k), m = rho V, k = c_sh V^2 / r, r = dx / 2.
+double contactDt(double dx, double csh_factor) {
+  return std::sqrt(894 * dx * dx * dx / (cshV2(dx, csh_factor) / (0.5 * dx)));
+}
+
+// Shortened ship_ice_small: 3 kn bow whose stem starts 0.22 m (x thickness) into the sheet's
+// x = 0 edge (first contact after ~30 steps at 3 kn), the PD energy-balance guard on at its
+// default (the file switches it off), every step recorded, no fields.
+const std::vector<std::string> kShip = {"modules.pd.guard.energy_growth=2", "modules.pd.guard.window=1",
+                                        "output.interval=1", "output.fields=0"};
+
+std::string shipSets(const std::vector<std::string>& extra) {
+  std::vector<std::string> kv = kShip;
+  kv.insert(kv.end(), extra.begin(), extra.end());
+  return sets(kv);
+}
+
+void requireContactStable(const Run& x, const ShipStats& s, double dx, double csh_factor) {
+  CHECK(x.r.status == 0);
+  CHECK(s.finite);
+  CHECK(s.first_contact > 0);
+  CHECK(s.contact_steps > 100);
+  const double depth = summaryNumber(x.summary, "contact_max_pair_force_N") / cshV2(dx, csh_factor);
+  CHECK(depth < 1.0);  // no particle pushed through the hull's surface
+  CHECK(std::isfinite(summaryNumber(x.summary, "max_ice_resistance_N")));
+}
+
+std::string contactOutcome(const Run& x, const ShipStats& s, double dx, double csh_factor) {
+  return "contact stable: " + std::to_string(s.contact_steps) + " of " + fmt("%.0f", summaryNumber(x.summary, "steps")) +
+         " steps in contact, max pair force " + fmt("%.3g", summaryNumber(x.summary, "contact_max_pair_force_N")) +
+         " N (depth " + fmt("%.2g", summaryNumber(x.summary, "contact_max_pair_force_N") / cshV2(dx, csh_factor)) +
+         " r), max resistance " + fmt("%.3g", summaryNumber(x.summary, "max_ice_resistance_N")) + " N, " +
+         fmt("%.0f", summaryNumber(x.summary, "broken_bonds")) + " broken bonds";
+}
+
+}  // namespace
+
+TEST_CASE("coupled beam: FEM/PD stiffness ratio 1, 10, 100, 1000", "[robustness][stiff][coupled]") {
+  // Reference: the tip deflection is the sum of the two halves' compliances (statically
+  // determinate: the clamped FEM half [0, 4] mm carries the same moment and shear at every
+  // ratio), so tip(r) = tip_B + (tip(1) - tip_B) / r with tip(1) = -8.476e-5 m (the scene's
+  // reference) and tip_B the loaded half [4, 8] mm alone, rigidly clamped at x = 4 mm: 3D FEM
+  // (floe-fem-implicit, static, incompatible hex8 16 x 8 x 8 on 4 x 2 x 2 mm).
+  const double reference = -8.476e-5;
+  Run half = runFile("beam-half", "configs/beam_fem.yaml",
+                     sets({"modules.fem.exec=floe-fem-implicit", "modules.fem.mesh.size=[4.0e-3,2.0e-3,2.0e-3]",
+                           "modules.fem.mesh.divisions=[16,8,8]"}));
+  INFO(half.r.output);
+  REQUIRE(half.r.status == 0);
+  const double tip_b = summaryNumber(half.summary, "tip_deflection_m");
+  REQUIRE(tip_b < 0);
+  row("beam reference: loaded half alone, clamped (3D FEM implicit, 16 x 8 x 8)", "tip " + fmt("%.4e", tip_b) + " m", "-",
+      half.r.seconds);
+  // configs/beam_pdfem.yaml with the FEM's E scaled, shortened: residuals below 1e-4 (the file:
+  // 1e-6, 3048 steps, tip -8.5255e-5 m), at most 2000 steps, PD on one thread, PD guard on.
+  for (double ratio : {1.0, 10.0, 100.0, 1000.0}) {
+    Run x = runFile("beam-ratio", "configs/beam_pdfem.yaml",
+                    sets({"modules.fem.material.E=" + fmt("%.17g", ratio * 1.0e9), "modules.pd.threads=1",
+                          "time.stop_when.below=1.0e-4", "time.steps=2000", "modules.pd.guard.energy_growth=2"}));
+    INFO(x.r.output);
+    CHECK(x.r.status <= 1);  // never a signal
+    if (x.r.status != 0) {
+      CHECK(x.r.output.find("error") != std::string::npos);
+      row("beam pd+fem, E_fem / E_pd = " + fmt("%.0f", ratio), "refused/stopped: " + x.r.output.substr(x.r.output.rfind("error")),
+          "-", x.r.seconds);
+      continue;
+    }
+    const double tip = summaryNumber(x.summary, "tip_deflection_m");
+    const double force = summaryNumber(x.summary, "coupling_force_N");
+    CHECK(std::isfinite(tip));
+    CHECK(tip < 0);
+    CHECK(std::abs(force + 0.64) < 0.01);  // the whole load crosses the interface
+    const bool converged = x.summary.find("\"stopped_by\": \"stop_when\"") != std::string::npos;
+    const double ref = tip_b + (reference - tip_b) / ratio;
+    if (ratio == 1.0) {
+      CHECK(converged);
+      CHECK(std::abs(tip / reference - 1) < 0.02);
+    } else {
+      // No stiffer than the two-material beam, and at most the measured interface softening
+      // (+53 % at 1000 with embedded_bond_weight 0.5: docs/robustness.md, section 3).
+      CHECK(std::abs(tip) > std::abs(ref) * 0.95);
+      CHECK(std::abs(tip) < std::abs(ref) * 1.7);
+    }
+    row("beam pd+fem, E_fem / E_pd = " + fmt("%.0f", ratio) + " (dt " + fmt("%.3e", summaryNumber(x.summary, "dt")) +
+            " s, set by " + dtSetBy(x.r.output) + ")",
+        std::string(converged ? "converged" : "still finite, not converged") + " after " +
+            fmt("%.0f", summaryNumber(x.summary, "steps")) + " steps, tip " + fmt("%.4e", tip) + " m, coupling force " +
+            fmt("%.4f", force) + " N",
+        "tip vs " + fmt("%.4e", ref) + " m: " + fmt("%+.1f %%", 100 * (tip / ref - 1)), x.r.seconds);
+  }
+}
+
+TEST_CASE("ship-ice: ice 0.25 .. 3 m thick floats at rest, then the bow's contact is stable", "[robustness][stiff][ship]") {
+  // The sheet of ship_ice_small scaled with the thickness h: dx = h/2 (2 layers, as the file),
+  // 24 x 16 x 2 particles (12h x 8h x h), fixed delta-wide edges x = 12h and y = +-4h, bottom at
+  // -rho_i/rho_w h (water.level omitted: the module computes the equilibrium), stem 0.22h in.
+  for (double h : {0.25, 0.5, 1.0, 2.0, 3.0}) {
+    const double dx = h / 2, zb = -894.0 / 1025.0 * h, zt = zb + h, L = 24 * dx, W = 16 * dx, d = 3 * dx;
+    auto box = [](double x0, double y0, double z0, double x1, double y1, double z1) {
+      return std::make_pair("[" + fmt("%.17g", x0) + "," + fmt("%.17g", y0) + "," + fmt("%.17g", z0) + "]",
+                            "[" + fmt("%.17g", x1) + "," + fmt("%.17g", y1) + "," + fmt("%.17g", z1) + "]");
+    };
+    std::vector<std::string> kv = {"modules.pd.dx=" + fmt("%.17g", dx), "modules.pd.origin=[0,0," + fmt("%.17g", zb) + "]",
+                                   "modules.hull.ice.thickness=" + fmt("%.17g", h),
+                                   "modules.hull.start_position=[" + fmt("%.17g", 0.22 * h) + ",0,0]", "time.steps=300"};
+    const std::pair<std::string, std::string> boxes[] = {box(0, -W / 2, zb, L, W / 2, zt), box(L - d, -W / 2, zb, L, W / 2, zt),
+                                                         box(0, -W / 2, zb, L, -W / 2 + d, zt), box(0, W / 2 - d, zb, L, W / 2, zt)};
+    for (int i = 0; i < 4; ++i) {
+      const std::string key = i == 0 ? "modules.pd.regions.0" : "modules.pd.boundary." + std::to_string(i - 1);
+      kv.push_back(key + ".min=" + boxes[i].first);
+      kv.push_back(key + ".max=" + boxes[i].second);
+    }
+    Run x = runFile("thickness", "configs/ship_ice_small.yaml", shipSets(kv));
+    INFO(x.r.output);
+    REQUIRE(x.r.status == 0);
+    const ShipStats s = shipStats(x);
+    const double mass = 894 * L * W * h;
+    const double v_rest = std::sqrt(2 * s.ke_before / mass);  // rms speed before the first contact
+    const double level = summaryNumber(x.summary, "water_level_m");
+    CHECK(std::abs(level) < 1e-3 * h);
+    CHECK(v_rest < 1e-3);
+    requireContactStable(x, s, dx, 5);
+    row("ice " + fmt("%g", h) + " m thick (dx " + fmt("%g", dx) + " m, 2 layers, 768 particles, 3 kn, dt " +
+            fmt("%.3e", summaryNumber(x.summary, "dt")) + " s)",
+        "floats at rest (water level " + fmt("%.1e", level) + " m, rms speed " + fmt("%.1e", v_rest) +
+            " m/s before contact); " + contactOutcome(x, s, dx, 5),
+        "-", x.r.seconds);
+  }
+  {
+    // One particle layer through the thickness (dx = h): issue 6's known PD setup NaN.
+    Run x = runFile("thickness-1layer", "configs/ship_ice_small.yaml",
+                    shipSets({"modules.pd.dx=0.25", "modules.pd.origin=[0,0,-0.21805]", "modules.pd.regions.0.min=[0,-2,-0.21805]",
+                              "modules.pd.regions.0.max=[6,2,0.03195]", "modules.pd.boundary.0.min=[5.25,-2,-0.21805]",
+                              "modules.pd.boundary.0.max=[6,2,0.03195]", "modules.pd.boundary.1.min=[0,-2,-0.21805]",
+                              "modules.pd.boundary.1.max=[6,-1.25,0.03195]", "modules.pd.boundary.2.min=[0,1.25,-0.21805]",
+                              "modules.pd.boundary.2.max=[6,2,0.03195]", "modules.hull.ice.thickness=0.25",
+                              "modules.hull.start_position=[0.055,0,0]", "time.steps=300"}));
+    INFO(x.r.output);
+    CHECK(x.r.status <= 1);  // stopped with a message or runs: never a signal
+    std::string outcome;
+    if (x.r.status == 0) {
+      outcome = "ran to the end";
+    } else {
+      CHECK(x.r.output.find("error") != std::string::npos);
+      const bool nan0 = x.r.output.find("non-finite state at step 0") != std::string::npos;
+      outcome = nan0 ? "stopped by the guard at step 0: non-finite state after setup (PD bug, one layer: docs/robustness.md)"
+                     : "refused: " + x.r.output.substr(x.r.output.rfind("error"), 160);
+    }
+    row("ice 0.25 m thick, dx 0.25 m (1 layer)", outcome, "-", x.r.seconds);
+  }
+}
+
+TEST_CASE("ship-ice: ship 1, 3, 7, 15 kn: the contact is stable", "[robustness][stiff][ship]") {
+  for (double kn : {1.0, 3.0, 7.0, 15.0}) {
+    Run x = runFile("speed", "configs/ship_ice_small.yaml",
+                    shipSets({"modules.hull.speed_knots=" + fmt("%g", kn), "modules.hull.start_position=[0.22,0,0]", "time.steps=400"}));
+    INFO(x.r.output);
+    REQUIRE(x.r.status == 0);
+    const ShipStats s = shipStats(x);
+    requireContactStable(x, s, 0.5, 5);
+    row("ship " + fmt("%g", kn) + " kn (ship_ice_small, stem 0.22 m into the edge, 400 steps, first contact at step " +
+            std::to_string(s.first_contact) + ")",
+        contactOutcome(x, s, 0.5, 5), "-", x.r.seconds);
+  }
+}
+
+TEST_CASE("ship-ice: contact stiffness 1, 5, 20, 100 c: the stable dt follows the contact spring", "[robustness][stiff][ship]") {
+  double bond_dt = 0;
+  for (double f : {1.0, 5.0, 20.0, 100.0}) {
+    Run x = runFile("csh", "configs/ship_ice_small.yaml",
+                    shipSets({"modules.pd.contact.csh_factor=" + fmt("%g", f), "modules.hull.start_position=[0.22,0,0]",
+                              "time.steps=300"}));
+    INFO(x.r.output);
+    REQUIRE(x.r.status == 0);
+    const double stable = summaryNumber(x.summary, "stable_dt");
+    if (bond_dt == 0) bond_dt = stable;  // factor 1: the bonds limit (contact 5.9e-4 s)
+    const double expect = std::min(bond_dt, contactDt(0.5, f));
+    CHECK(std::abs(stable / expect - 1) < 1e-4);
+    const ShipStats s = shipStats(x);
+    requireContactStable(x, s, 0.5, f);
+    row("contact csh_factor " + fmt("%g", f) + " (3 kn, 300 steps; pd stable dt " + fmt("%.3e", stable) + " s = min(bonds " +
+            fmt("%.3e", bond_dt) + ", contact " + fmt("%.3e", contactDt(0.5, f)) + "), dt " +
+            fmt("%.3e", summaryNumber(x.summary, "dt")) + " s)",
+        contactOutcome(x, s, 0.5, f), "stable dt vs min(bonds, contact): " + fmt("%.1e", std::abs(stable / expect - 1)),
+        x.r.seconds);
+  }
+  // csh_factor 100 with the bond-limited dt (0.8 x 1.0996e-4 s, 1.49 x the contact limit).
+  const std::string over = "time.dt=" + fmt("%.17g", 0.8 * bond_dt);
+  {
+    Run x = runFile("csh-over", "configs/ship_ice_small.yaml",
+                    shipSets({"modules.pd.contact.csh_factor=100", "modules.hull.start_position=[0.22,0,0]", "time.steps=300", over}));
+    INFO(x.r.output);
+    CHECK(x.r.status == 1);
+    CHECK(x.r.output.find("is above the stable limit") != std::string::npos);
+    row("contact csh_factor 100, dt = 0.8 x bond limit (1.49 x contact limit)", "refused (time.dt: ... above the stable limit)",
+        "-", x.r.seconds);
+  }
+  {
+    Run x = runFile("csh-forced", "configs/ship_ice_small.yaml",
+                    shipSets({"modules.pd.contact.csh_factor=100", "modules.hull.start_position=[0.22,0,0]", "time.steps=300", over,
+                              "time.force_dt=true"}));
+    INFO(x.r.output);
+    CHECK(x.r.status == 1);
+    CHECK(x.r.output.find("above the contact stable dt") != std::string::npos);
+    row("contact csh_factor 100, same dt, forced", "refused by pd at initialize (dt above the contact stable dt, csh_factor too large?)",
+        "-", x.r.seconds);
   }
 }
