@@ -199,6 +199,11 @@ void Model::build(const Config& cfg) {
             for (int e = 0; e < 3; ++e) G += half_n2_[e][k] * (gcorr_[e][g] + gcorr_[e][j]);
             S += beta_[k] * n2 * n2 * len_[k] * (it == 0 ? 1.0 : G);
           }
+          if (!(S > 0))  // no bond along d: one particle layer along that axis (T / 0)
+            throw std::invalid_argument(std::string("surface correction: particles without a bond along ") + "xyz"[d] +
+                                        " (a single particle layer along " + "xyz"[d] +
+                                        "?): use at least 2 layers (dx at most half the extent) or "
+                                        "surface_correction: false");
           next[d][g] = (it == 0 ? 1.0 : gcorr_[d][g]) * T / (volume_ * S);
         }
       }

@@ -312,9 +312,12 @@ floe::CouplingMesh PdModule::couplingMesh(const std::string& mesh) {
 void PdModule::initialize(double dt) {
   dt_ = dt;
   ship_.setDt(dt);
-  if (ship_.hullOn() && dt > ship_.stableTimeStep(model_))
-    throw std::runtime_error("pd: dt " + std::to_string(dt) + " s is above the contact stable dt " +
-                             std::to_string(ship_.stableTimeStep(model_)) + " s (contact.csh_factor too large?)");
+  if (ship_.hullOn() && dt > ship_.stableTimeStep(model_)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "pd: dt %.6g s is above the contact stable dt %.6g s (contact.csh_factor too large?)",
+                  dt, ship_.stableTimeStep(model_));
+    throw std::runtime_error(buf);
+  }
   stable_dt_ = stableTimeStep();
   model_.initialize(dt);
   // Energy-balance guard: initial energy, and an absolute floor (the elastic energy of the whole
