@@ -430,7 +430,7 @@ TEST_CASE("ship-ice: ice 0.25 .. 3 m thick floats at rest, then the bow's contac
         "-", x.r.seconds);
   }
   {
-    // One particle layer through the thickness (dx = h): issue 6's known PD setup NaN.
+    // One particle layer through the thickness (dx = h): the surface correction along z is undefined.
     Run x = runFile("thickness-1layer", "configs/ship_ice_small.yaml",
                     shipSets({"modules.pd.dx=0.25", "modules.pd.origin=[0,0,-0.21805]", "modules.pd.regions.0.min=[0,-2,-0.21805]",
                               "modules.pd.regions.0.max=[6,2,0.03195]", "modules.pd.boundary.0.min=[5.25,-2,-0.21805]",
@@ -439,16 +439,12 @@ TEST_CASE("ship-ice: ice 0.25 .. 3 m thick floats at rest, then the bow's contac
                               "modules.pd.boundary.2.max=[6,2,0.03195]", "modules.hull.ice.thickness=0.25",
                               "modules.hull.start_position=[0.055,0,0]", "time.steps=300"}));
     INFO(x.r.output);
-    CHECK(x.r.status <= 1);  // stopped with a message or runs: never a signal
-    std::string outcome;
-    if (x.r.status == 0) {
-      outcome = "ran to the end";
-    } else {
-      CHECK(x.r.output.find("error") != std::string::npos);
-      const bool nan0 = x.r.output.find("non-finite state at step 0") != std::string::npos;
-      outcome = nan0 ? "stopped by the guard at step 0: non-finite state after setup (PD bug, one layer: docs/robustness.md)"
-                     : "refused: " + x.r.output.substr(x.r.output.rfind("error"), 160);
-    }
+    // Refused at setup with the reason (it was a NaN at step 0 before PD checked it).
+    CHECK(x.r.status == 1);
+    CHECK(x.r.output.find("surface correction: particles without a bond along z (a single particle layer along z?)") !=
+          std::string::npos);
+    const std::string outcome = "refused at setup: \"surface correction: particles without a bond along z (a single "
+                                "particle layer along z?)\"";
     row("ice 0.25 m thick, dx 0.25 m (1 layer)", outcome, "-", x.r.seconds);
   }
 }
