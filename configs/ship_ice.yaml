@@ -20,7 +20,10 @@ modules:
       youngs_modulus: 6.83e9
       poissons_ratio: 0.25
       density: 894
-      fracture_toughness: 115.0e3    # eq. 18
+      # Bonds fail at the Table 3 bending strength (s0 = sigma_f / E), as in ship_ice_small.yaml;
+      # the paper's eq. 18 is `fracture_toughness: 115.0e3` instead (s0 = 1.82e-5 at this delta:
+      # bonds failing at 0.12 MPa, the ice shatters; docs/ship.md, "The ice load magnitude").
+      critical_stretch: 4.334e-4     # 2.96e6 / 6.83e9
       compressive_factor: 4
     regions:
       - {min: [0.0, -20.0, -0.8722], max: [70.0, 20.0, 0.1278]}
@@ -28,7 +31,7 @@ modules:
       - {min: [69.25, -20.0, -0.8722], max: [70.0, 20.0, 0.1278], type: fixed}
       - {min: [0.0, -20.0, -0.8722], max: [70.0, -19.25, 0.1278], type: fixed}
       - {min: [0.0, 19.25, -0.8722], max: [70.0, 20.0, 0.1278], type: fixed}
-    water: {density: 1025, gravity: 9.81}
+    water: {density: 1025, gravity: 9.81, drag_coefficient: 1.0}   # drag: not in the paper (docs/ship.md)
     contact: {csh_factor: 5, friction: 0.15, radius_factor: 0.5}
     # The energy-growth guard reads the first ship contact (energy from ~0 at rest) as an
     # instability; off, as in plate_crack_pdfem.yaml.
@@ -44,11 +47,16 @@ modules:
       draft: 8.0
       stem_angle_deg: 20.0
       waterline_angle_deg: 24.0
-      divisions: [10, 6]
+      divisions: [20, 12]          # not [10, 6]: that bow is lopsided by 0.26 m at the stem (docs/ship.md)
     start_position: [-0.6, 0.0, 0.0]
     heading: [1.0, 0.0, 0.0]
     speed_knots: 3.0
     moment_reference: [0.0, 0.0, 0.0]
+    # Lindqvist's (1989) resistance for this hull and ice, reported in summary.json and by
+    # `floe lindqvist` (docs/hull.md). Table 3 ice; thickness must equal the PD sheet's z extent
+    # above (the hull cannot see PD's section: the value is duplicated, tests/unit/ship checks it).
+    ice: {thickness: 1.0, bending_strength: 2.96e6, youngs_modulus: 6.83e9, poissons_ratio: 0.25,
+          density: 894, water_density: 1025, gravity: 9.81, friction: 0.15}
 exchanges:
   - {from: hull/surface.position, to: pd/hull.position, mapping: identity}
   - {from: pd/hull.force, to: hull/surface.force, mapping: identity}

@@ -1,6 +1,7 @@
 # The README's default ship-ice scene: the paper's Section 5 physics (Table 2 bow at 3 kn into
 # Table 3 level ice, 1 m thick) on a small, coarse PD sheet (30 x 20 m, dx = 0.5 m, delta = 3 dx,
-# 2 particle layers through the thickness), PD only (no FEM far field). docs/ship.md.
+# 2 particle layers through the thickness), PD only (no FEM far field), bonds at the Table 3
+# bending strength (critical_stretch = sigma_f / E, not eq. 18: see below). docs/ship.md.
 #   floe run configs/ship_ice_small.yaml --out /tmp/ship
 #   /usr/bin/python3 tools/plot_ice_load.py /tmp/ship
 # Frame: x = direction of motion, z up, still-water level z = 0. The sheet floats at its
@@ -18,7 +19,11 @@ modules:
       youngs_modulus: 6.83e9       # E (Table 3)
       poissons_ratio: 0.25
       density: 894                 # rho_i
-      fracture_toughness: 115.0e3  # K_IC [Pa m^0.5] -> s0 by eq. 18
+      # s0 = sigma_f / E (Table 3 bending strength 2.96 MPa): bonds fail at the ice's strength.
+      # Eq. 18 from K_IC = 115 kPa m^0.5 gives s0 = 1.29e-5 at this delta, i.e. bonds failing at
+      # 0.09 MPa, 33x weaker than the ice Lindqvist's formula assumes; the ice then shatters into
+      # loose particles and the mean load is ~1.5 kN instead of ~0.1 MN (docs/ship.md, "load").
+      critical_stretch: 4.334e-4   # 2.96e6 / 6.83e9
       compressive_factor: 4        # |s_c| = 4 s0
     regions:
       - {min: [0.0, -10.0, -0.8722], max: [30.0, 10.0, 0.1278]}
@@ -26,7 +31,9 @@ modules:
       - {min: [28.5, -10.0, -0.8722], max: [30.0, 10.0, 0.1278], type: fixed}
       - {min: [0.0, -10.0, -0.8722], max: [30.0, -8.5, 0.1278], type: fixed}
       - {min: [0.0, 8.5, -0.8722], max: [30.0, 10.0, 0.1278], type: fixed}
-    water: {density: 1025, gravity: 9.81}   # eq. 19-21, level: floating equilibrium (z = 0)
+    # eq. 19-21, level: floating equilibrium (z = 0); drag_coefficient (not in the paper): still
+    # water slows broken-off particles (quadratic drag, C_d = 1 on a d x d face).
+    water: {density: 1025, gravity: 9.81, drag_coefficient: 1.0}
     contact: {csh_factor: 5, friction: 0.15, radius_factor: 0.5}   # eq. 22-28, mu (Table 2)
     # The energy-growth guard reads the first ship contact (energy from ~0 at rest) as an
     # instability; off, as in plate_crack_pdfem.yaml.
@@ -44,11 +51,20 @@ modules:
       draft: 8.0
       stem_angle_deg: 20.0
       waterline_angle_deg: 24.0
-      divisions: [10, 6]
+      # 20 x 12 panels (1160 triangles) instead of the paper's ~300: the bow's quads are twisted
+      # and split along different diagonals on the two sides, so with [10, 6] the starboard flank
+      # at y = -0.75 m stands 0.26 m ahead of the port one (the contact radius is 0.25 m): a
+      # lopsided first impact. [20, 12]: 0.016 m. docs/ship.md.
+      divisions: [20, 12]
     start_position: [-0.6, 0.0, 0.0]   # stem on the waterline 0.6 m before the ice edge
     heading: [1.0, 0.0, 0.0]
     speed_knots: 3.0
     moment_reference: [0.0, 0.0, 0.0]
+    # Lindqvist's (1989) resistance for this hull and ice, reported in summary.json and by
+    # `floe lindqvist` (docs/hull.md). Table 3 ice; thickness must equal the PD sheet's z extent
+    # above (the hull cannot see PD's section: the value is duplicated, tests/unit/ship checks it).
+    ice: {thickness: 1.0, bending_strength: 2.96e6, youngs_modulus: 6.83e9, poissons_ratio: 0.25,
+          density: 894, water_density: 1025, gravity: 9.81, friction: 0.15}
 exchanges:
   - {from: hull/surface.position, to: pd/hull.position, mapping: identity}
   - {from: pd/hull.force, to: hull/surface.force, mapping: identity}

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "../orchestrator/helpers.hpp"
 
 #include "floe/params.hpp"
@@ -20,6 +22,10 @@
 namespace fs = std::filesystem;
 
 namespace {
+
+const char* const kLindqvistKeys[] = {"lindqvist_crushing_N", "lindqvist_bending_N", "lindqvist_submersion_N",
+                                      "lindqvist_total_N",    "stem_angle_deg",      "waterline_angle_deg",
+                                      "flare_angle_deg",      "speed_m_per_s",       "ice_thickness_m"};
 
 double jsonNumber(const std::string& text, const std::string& key) {
   const auto p = text.find("\"" + key + "\"");
@@ -124,4 +130,54 @@ TEST_CASE("ship_ice_small (coarse) through floe: ice load against the motion, ac
   CHECK(jsonNumber(s, "mean_ice_force_x_N") < 0);
   CHECK(jsonNumber(s, "max_ice_force_x_N") > -1e300);
   CHECK(jsonNumber(s, "std_ice_force_x_N") >= 0);
+  // Lindqvist's keys: in summary.json, equal to `floe lindqvist` for the same scene.
+  const auto lq = floe::test::sh(bin + "/floe lindqvist " + FLOE_SOURCE_DIR + "/configs/ship_ice_small.yaml" +
+                                 " --set modules.hull.start_position=[0.18,0.0,0.0]");
+  INFO(lq.output);
+  REQUIRE(lq.status == 0);
+  for (const char* k : kLindqvistKeys) {
+    INFO(k);
+    CHECK(jsonNumber(s, k) > -1e300);
+    CHECK(jsonNumber(s, k) == jsonNumber(lq.output, k));
+  }
+}
+
+TEST_CASE("floe lindqvist: the ship scenes' hull reports Lindqvist, for the PD sheet's thickness", "[ship][lindqvist]") {
+  const std::string bin = FLOE_BIN_DIR;
+  for (const char* e : {"floe", "floe-pd", "floe-hull"})
+    if (!fs::exists(bin + "/" + e)) {
+      WARN(std::string(e) + " not built; not run");
+      return;
+    }
+  for (const char* scene : {"configs/ship_ice_small.yaml", "configs/ship_ice.yaml"}) {
+    INFO(scene);
+    const std::string file = std::string(FLOE_SOURCE_DIR) + "/" + scene;
+    const auto r = floe::test::sh(bin + "/floe lindqvist " + file + " 2>&1");
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    for (const char* k : kLindqvistKeys) CHECK(jsonNumber(r.output, k) > -1e300);
+    // The scene duplicates the thickness (hull ice block, PD region): they must agree.
+    YAML::Node y = YAML::LoadFile(file);
+    const YAML::Node reg = y["modules"]["pd"]["regions"][0];
+    const double h_pd = reg["max"][2].as<double>() - reg["min"][2].as<double>();
+    CHECK(jsonNumber(r.output, "ice_thickness_m") == Approx(h_pd).margin(1e-9));
+    CHECK(jsonNumber(r.output, "ice_thickness_m") == y["modules"]["hull"]["ice"]["thickness"].as<double>());
+    CHECK(jsonNumber(r.output, "speed_m_per_s") == Approx(3 * 1852.0 / 3600));
+  }
+  // --set reaches the hull's section; the total follows the speed.
+  const std::string small = std::string(FLOE_SOURCE_DIR) + "/configs/ship_ice_small.yaml";
+  const auto r5 = floe::test::sh(bin + "/floe lindqvist " + small + " --set modules.hull.speed_knots=5 2>&1");
+  REQUIRE(r5.status == 0);
+  CHECK(jsonNumber(r5.output, "lindqvist_total_N") == Approx(3.683e6).epsilon(1e-3));
+  // Errors: a key of the ice block names file and key; a scene without a hull module.
+  const auto bad = floe::test::sh(bin + "/floe lindqvist " + small + " --set modules.hull.ice.thickness=-1 2>&1");
+  CHECK(bad.status == 1);
+  CHECK_THAT(bad.output, Catch::Contains("modules.hull.ice.thickness") && Catch::Contains("ship_ice_small.yaml"));
+  const auto dir = floe::test::tempDir("lindqvist_nohull");
+  floe::test::writeFile(dir + "/pd_only.yaml",
+                        "scene: pd_only\nmodules:\n  pd:\n    exec: floe-pd\n    dimension: 3\n    dx: 0.5\n"
+                        "time: {dt: 1.0e-5, steps: 1}\n");
+  const auto none = floe::test::sh(bin + "/floe lindqvist " + dir + "/pd_only.yaml 2>&1");
+  CHECK(none.status == 1);
+  CHECK_THAT(none.output, Catch::Contains("pd_only.yaml:2") && Catch::Contains("hull"));
 }
