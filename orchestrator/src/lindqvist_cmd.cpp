@@ -88,8 +88,12 @@ int lindqvistCommand(int argc, char** argv) {
     Scene scene = file.parse();
     // The module that computes Lindqvist: the one declaring lindqvist_total_N.
     std::vector<const ModuleSpec*> found;
+    std::string by_hand;
     for (const ModuleSpec& m : scene.modules) {
-      if (!m.connect.empty()) continue;  // started by hand elsewhere: cannot be asked here
+      if (!m.connect.empty()) {  // started by hand elsewhere: cannot be asked here
+        by_hand += (by_hand.empty() ? "" : ", ") + m.name;
+        continue;
+      }
       std::string exe = findExecutable(m.exec);
       if (exe.empty()) throw SceneError(file.error(m.path + ".exec", "executable '" + m.exec + "' not found"));
       if (declaresLindqvist(exe)) found.push_back(&m);
@@ -97,7 +101,10 @@ int lindqvistCommand(int argc, char** argv) {
     if (found.empty())
       throw SceneError(file.error("modules", "no module of this scene computes Lindqvist's resistance (declares "
                                              "lindqvist_total_N): floe lindqvist needs a hull module (exec: floe-hull) "
-                                             "with an `ice:` block (docs/hull.md)"));
+                                             "with an `ice:` block (docs/hull.md)" +
+                                             (by_hand.empty() ? std::string()
+                                                              : "; not asked: " + by_hand +
+                                                                    " (connect: modules are started by hand)")));
     if (found.size() > 1)
       throw SceneError(file.error(found[1]->path, "two modules compute Lindqvist's resistance ('" + found[0]->name +
                                                       "' and '" + found[1]->name + "'); keep one"));
