@@ -105,6 +105,10 @@ Description Hull::describe() const {
   d.results = {"mean_ice_force_x_N", "max_ice_force_x_N", "std_ice_force_x_N", "mean_ice_resistance_N",
                "max_ice_resistance_N", "std_ice_resistance_N", "ice_contact_time_s", "hull_triangles",
                "hull_volume_m3", "speed_m_per_s"};
+  // With an `ice:` block: Lindqvist (1989) for this hull, speed and ice (`floe lindqvist` looks
+  // for a module that declares lindqvist_total_N).
+  for (const char* k : kLindqvistKeyNames)
+    if (std::string(k) != "speed_m_per_s") d.results.push_back(k);
   return d;
 }
 
@@ -113,6 +117,46 @@ void Hull::configure(const Params& p) {
   if (c_.geometry == "stl") {
     std::ifstream f(c_.stl_file);
     if (!f) p.fail("stl", "STL file " + c_.stl_file + " cannot be opened (relative paths are from the working directory)");
+    // Read and checked here (closed, outward normals), so that `floe check --quick` finds a
+    // broken file too: a hull mesh is small.
+    try {
+      buildHullMesh(c_);
+    } catch (const ConfigError&) {
+      throw;
+    } catch (const std::exception& e) {
+      p.fail("stl", e.what());
+    }
+  }
+  // Lindqvist's inputs: the ice from `ice:`, the hull's main dimensions and angles from `bow`
+  // (or, for an STL hull, from `lindqvist_hull:`, which a mesh does not carry), the speed.
+  lindqvist_on_ = p.has("ice");
+  if (!lindqvist_on_) {
+    if (p.has("lindqvist_hull")) p.fail("lindqvist_hull", "is used only with an `ice:` block (Lindqvist's inputs)");
+    return;
+  }
+  LindqvistInput in = parseLindqvistIce(p.child("ice"));
+  if (c_.geometry == "bow") {
+    if (p.has("lindqvist_hull")) p.fail("lindqvist_hull", "only for geometry: stl (a bow gives its own dimensions)");
+    in.length_m = c_.bow.length;
+    in.breadth_m = c_.bow.breadth;
+    in.draft_m = c_.bow.draft;
+    in.stem_angle_deg = c_.bow.stem_angle_deg;
+    in.waterline_angle_deg = c_.bow.waterline_angle_deg;
+  } else {
+    if (!p.has("lindqvist_hull"))
+      p.fail("lindqvist_hull", "required with `ice:` for an STL hull: {length, breadth, draft, stem_angle_deg, waterline_angle_deg}");
+    Params q = p.child("lindqvist_hull");
+    in.length_m = q.number("length", Range::positive());
+    in.breadth_m = q.number("breadth", Range::positive());
+    in.draft_m = q.number("draft", Range::positive());
+    in.stem_angle_deg = q.number("stem_angle_deg", {0, 90, true, true});
+    in.waterline_angle_deg = q.number("waterline_angle_deg", {0, 90, true, true});
+  }
+  in.speed_m_per_s = c_.speed;
+  try {
+    lindqvist_ = lindqvist(in);
+  } catch (const std::invalid_argument& e) {
+    p.fail("ice", e.what());
   }
 }
 
@@ -198,7 +242,7 @@ void Hull::writeOutput(const OutputRequest& r) {
 std::map<std::string, double> Hull::finalize() {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   bool any = fx_.contact_steps > 0;
-  return {{"mean_ice_force_x_N", any ? fx_.mean() : 0.0},
+  std::map<std::string, double> r{{"mean_ice_force_x_N", any ? fx_.mean() : 0.0},
           {"max_ice_force_x_N", any ? fx_.max : 0.0},
           {"std_ice_force_x_N", any ? fx_.stddev() : 0.0},
           {"mean_ice_resistance_N", any ? resistance_.mean() : 0.0},
@@ -208,6 +252,9 @@ std::map<std::string, double> Hull::finalize() {
           {"hull_triangles", double(local_.triangleCount())},
           {"hull_volume_m3", signedVolume(local_)},
           {"speed_m_per_s", c_.speed}};
+  if (lindqvist_on_)
+    for (const auto& [k, v] : lindqvistKeys(lindqvist_)) r[k] = v;
+  return r;
 }
 
 // Everything that changes after initialize(): the step counter (the hull's time), the force

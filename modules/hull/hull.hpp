@@ -12,6 +12,7 @@
 
 #include "floe/module.hpp"
 #include "floe/output.hpp"
+#include "lindqvist.hpp"
 #include "mesh.hpp"
 
 namespace floe::hull {
@@ -72,6 +73,9 @@ class Hull : public Module {
   std::vector<double> positionsAt(double t) const;        // vertex positions at time t
   const std::array<double, 3>& force() const { return F_; }
   const std::array<double, 3>& moment() const { return M_; }
+  // Lindqvist's resistance for this hull, its speed and the scene's `ice:` block (none without).
+  bool hasLindqvist() const { return lindqvist_on_; }
+  const LindqvistResult& lindqvistResult() const { return lindqvist_; }
 
  private:
   HullConfig c_;
@@ -81,6 +85,8 @@ class Hull : public Module {
   std::vector<double> force_in_;       // per vertex, of the current step
   std::array<double, 3> F_{0, 0, 0}, M_{0, 0, 0};
   LoadStats fx_, resistance_;
+  bool lindqvist_on_ = false;          // the section has an `ice:` block
+  LindqvistResult lindqvist_;
   FieldSeriesWriter writer_;
   std::string resume_fields_;          // field-writer snapshot of a restored checkpoint
 };

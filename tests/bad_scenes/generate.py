@@ -149,8 +149,7 @@ time:
   steps: 10
 """
 add('hull_stl_missing', HULL, 'STL file no_such_hull.stl cannot be opened', 'stl:')
-add('hull_stl_corrupt', rep(HULL, "no_such_hull.stl", "corrupt_hull.stl"), 'STL file corrupt_hull.stl: facet 0: bad vertex line', None,
-    gap='the hull reads the STL in setup(), which floe check does not run')
+add('hull_stl_corrupt', rep(HULL, "no_such_hull.stl", "corrupt_hull.stl"), 'STL file corrupt_hull.stl: facet 0: bad vertex line', 'stl:')
 
 for name, (text, expect, needle) in sorted(cases.items()):
     path = os.path.join(D, name + '.yaml')

@@ -1,6 +1,5 @@
 # expect: STL file corrupt_hull.stl: facet 0: bad vertex line
-# line: none
-# gap: the hull reads the STL in setup(), which floe check does not run
+# line: 7
 modules:
   hull:
     exec: floe-hull

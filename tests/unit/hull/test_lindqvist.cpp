@@ -66,3 +66,66 @@ TEST_CASE("Lindqvist: speed dependence of the paper's Table 5 row") {
     CHECK((r.crushing_N + r.bending_N) / paper[i] == Approx(0.7668).epsilon(2e-3));
   }
 }
+
+// The hull module's `ice:` block: the module computes Lindqvist for its own bow and speed and
+// reports the keys in finalize() (summary.json, `floe lindqvist`).
+#include "floe/params.hpp"
+#include "hull.hpp"
+
+namespace {
+void configureHull(Hull& h, const std::string& yaml) {
+  floe::Params p(floe::parseYaml(yaml, "test"), "modules.hull");
+  h.configure(p);
+  p.finish();
+}
+}  // namespace
+
+TEST_CASE("Lindqvist: the hull module's ice block and finalize() keys") {
+  Hull h;
+  configureHull(h, "speed_knots: 3\nice: {thickness: 1.0}\n");
+  REQUIRE(h.hasLindqvist());
+  h.setup();
+  h.initialize(1e-3);
+  auto r = h.finalize();
+  LindqvistInput in;  // Table 2/3 defaults = the default bow and the ice block's defaults
+  in.speed_m_per_s = 3 * kKnot;
+  auto ref = lindqvist(in);
+  for (const char* k : kLindqvistKeyNames) CHECK(r.count(k) == 1);
+  CHECK(r["lindqvist_total_N"] == Approx(ref.total_N).epsilon(1e-14));
+  CHECK(r["lindqvist_crushing_N"] == Approx(ref.crushing_N).epsilon(1e-14));
+  CHECK(r["lindqvist_bending_N"] == Approx(ref.bending_N).epsilon(1e-14));
+  CHECK(r["lindqvist_submersion_N"] == Approx(ref.submersion_N).epsilon(1e-14));
+  CHECK(r["ice_thickness_m"] == 1.0);
+  CHECK(r["flare_angle_deg"] == Approx(41.823922976691875));
+
+  // Inputs follow the bow and the ice block.
+  Hull h2;
+  configureHull(h2, "speed_m_per_s: 2\nbow: {stem_angle_deg: 25, breadth: 20}\n"
+                    "ice: {thickness: 0.5, bending_strength: 1e6, friction: 0.1}\n");
+  LindqvistInput in2;
+  in2.speed_m_per_s = 2;
+  in2.stem_angle_deg = 25;
+  in2.breadth_m = 20;
+  in2.ice_thickness_m = 0.5;
+  in2.bending_strength_Pa = 1e6;
+  in2.friction = 0.1;
+  CHECK(h2.lindqvistResult().total_N == Approx(lindqvist(in2).total_N).epsilon(1e-14));
+
+  // No ice block: no Lindqvist keys.
+  Hull h3;
+  configureHull(h3, "speed_knots: 3\n");
+  CHECK_FALSE(h3.hasLindqvist());
+  h3.setup();
+  CHECK(h3.finalize().count("lindqvist_total_N") == 0);
+
+  // Errors name the key.
+  Hull h4;
+  CHECK_THROWS_WITH(configureHull(h4, "speed_knots: 3\nice: {bending_strength: 1e6}\n"),
+                    Catch::Contains("modules.hull.ice.thickness"));
+  CHECK_THROWS_WITH(configureHull(h4, "speed_knots: 3\nice: {thickness: 1, density: 1100}\n"),
+                    Catch::Contains("modules.hull.ice.density"));
+  CHECK_THROWS_WITH(configureHull(h4, "speed_knots: 3\nice: {thickness: 1, colour: 2}\n"),
+                    Catch::Contains("modules.hull.ice.colour"));
+  CHECK_THROWS_WITH(configureHull(h4, "speed_knots: 3\nice: {thickness: 1}\nlindqvist_hull: {length: 1}\n"),
+                    Catch::Contains("modules.hull.lindqvist_hull"));
+}
