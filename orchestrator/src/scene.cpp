@@ -231,7 +231,11 @@ Scene SceneFile::parse() const {
       Params w = time.child("stop_when");
       StopWhen sw;
       if (w.has("scalar") && w.node()["scalar"].IsSequence()) {
-        for (const auto& item : w.node()["scalar"]) sw.scalars.push_back(item.as<std::string>());
+        for (const auto& item : w.node()["scalar"]) {
+          if (!item.IsScalar())  // (a nested list or map: as<string>() would throw past every handler)
+            throw ConfigError(w.keyPath("scalar"), "a list of scalar names, each a plain name");
+          sw.scalars.push_back(item.as<std::string>());
+        }
         w.accept("scalar");
         if (sw.scalars.empty()) throw ConfigError(w.keyPath("scalar"), "an empty list");
       } else {

@@ -97,6 +97,9 @@ add('time_steps_negative', rep(PD, "steps: 10", "steps: -10"), 'time.steps: must
 add('time_safety_above_one', rep(PD, "  steps: 10\n", "  steps: 10\n  safety: 1.5\n"), 'time.safety: must be', 'safety:')
 add('time_steps_and_end', rep(PD, "  steps: 10\n", "  steps: 10\n  end: 1.0e-6\n"), 'give either time.steps or time.end', 'end:')
 add('time_no_length', rep(PD, "  steps: 10\n", ""), 'time.steps or time.end is required')
+# Found by fuzz_scene: a nested list among the stop_when scalar names threw past every handler.
+add('time_stop_when_nested_list', rep(PD, "  steps: 10\n", "  steps: 10\n  stop_when: {scalar: [pd.a, [0.01, 0.001]], below: 1.0e-6}\n"),
+    'a list of scalar names, each a plain name', 'stop_when:')
 add('output_interval_zero', rep(PD, "interval: 5", "interval: 0"), 'output.interval: must be in', 'interval:')
 add('health_timeout_zero', PD + "health: {timeout_s: 0}\n", 'health.timeout_s: must be > 0', 'health:')
 # --- physics and geometry inconsistencies
