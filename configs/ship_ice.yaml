@@ -1,15 +1,42 @@
-# The paper's ship-ice model (Section 5.1.4): Xuelong bow (Table 2) at 3 kn into 1 m level ice
-# (Table 3), PD sheet 70 m (x, direction of motion) x 40 m (y) at dx = 0.25 m, delta = 3 dx:
-# 280 x 160 x 4 = 179,200 particles (the paper: ~187,840 PD nodes incl. embedded layers).
-# PD ONLY: the paper's FEM far field (2 x 2 x 1 m hexahedra to 100 x 100 m) is not in this scene:
-# the sheet must float at rest, which needs FEM gravity + a Winkler foundation (being added to
-# libs/fem by another engineer, uncommitted when this was written); see docs/ship.md. The
-# outer edges x = 70, y = +-20 are fixed (delta-wide layers) instead; x = 0 is free.
+# The paper's ship-ice model (Section 5.1.4, Fig. 10): Xuelong bow (Table 2) at 3 kn into 1 m level
+# ice (Table 3). PD where the ice breaks: 70 m (x, direction of motion) x 40 m (y) at dx = 0.25 m,
+# delta = 3 dx, 4 layers: 280 x 160 x 4 = 179,200 particles (the paper: ~187,840 PD nodes incl.
+# embedded layers). FEM far field: 2 x 2 x 1 m hex8 out to 100 (x) x 100 (y) m on the three sides
+# the ship does not enter (x = 0 is the open edge, as in the paper), floating on a Winkler
+# foundation with gravity and the buoyancy at the floating draft split as PD's eq. 19-21
+# (configs/ice_sheet_pdfem.yaml, docs/floating.md: that sheet stays at rest to 1.2e-7 m over 1 s).
+# The first FEM ring (x in [70, 72], |y| in [20, 22]) holds 3 layers of embedded PD points
+# (0.75 m = delta); cell-interpolation both ways (eq. 9 and its transpose, eq. 6). Outer FEM
+# faces x = 100, y = +-50 fixed. PD only, over the same 100 x 100 m: configs/ship_ice_pd.yaml.
 #   floe check configs/ship_ice.yaml
-#   floe run configs/ship_ice.yaml --out /tmp/ship_full --set time.steps=20   (time per step)
-# A full run is ~11 s of sailing for the bow to cross 17 m of ice: ~1e5 steps (docs/ship.md).
+#   floe run configs/ship_ice.yaml --out /tmp/ship_full --set time.steps=20 --set output.fields=0
+# A full run is ~12 s of sailing (the bow crosses ~17 m of ice): ~2.2e5 steps (docs/ship.md).
 scene: ship_ice
 modules:
+  fem:
+    exec: floe-fem
+    analysis: dynamic
+    element: hex8
+    formulation: incompatible
+    material: {E: 6.83e9, nu: 0.25, rho: 894}
+    mesh:
+      boxes:                       # around the PD region x in [0, 70], |y| < 20 (x = 0 open)
+        - {origin: [0.0, -50.0, -0.8722], size: [100.0, 30.0, 1.0], divisions: [50, 15, 1]}
+        - {origin: [0.0, 20.0, -0.8722], size: [100.0, 30.0, 1.0], divisions: [50, 15, 1]}
+        - {origin: [70.0, -20.0, -0.8722], size: [30.0, 40.0, 1.0], divisions: [15, 20, 1]}
+    fixed:
+      - {face: xmax, components: xyz}
+      - {face: ymin, components: xyz}
+      - {face: ymax, components: xyz}
+    gravity: [0, 0, -9.81]
+    tractions:                     # buoyancy at the floating draft, split as PD's eq. 19-21
+      - {face: zmin, value: [0, 0, 5027.625]}
+      - {face: zmax, value: [0, 0, 3742.515]}
+    winkler:                       # its change with the heave: k = rho_w g
+      - {face: zmin, stiffness: 10055.25, component: z}
+    initial_state: rest
+    # the first element ring next to the PD region (centroids at x = 71 or |y| = 21)
+    interface: {box: {min: [-0.01, -22.01, -1.0], max: [72.01, 22.01, 0.2]}}
   pd:
     exec: floe-pd
     dimension: 3
@@ -27,15 +54,12 @@ modules:
       compressive_factor: 4
     regions:
       - {min: [0.0, -20.0, -0.8722], max: [70.0, 20.0, 0.1278]}
-    boundary:
-      - {min: [69.25, -20.0, -0.8722], max: [70.0, 20.0, 0.1278], type: fixed}
-      - {min: [0.0, -20.0, -0.8722], max: [70.0, -19.25, 0.1278], type: fixed}
-      - {min: [0.0, 19.25, -0.8722], max: [70.0, 20.0, 0.1278], type: fixed}
+    embedded:                        # 3 layers (delta) in the first FEM ring
+      - {min: [70.0, -20.75, -0.8722], max: [70.75, 20.75, 0.1278]}
+      - {min: [0.0, -20.75, -0.8722], max: [70.0, -20.0, 0.1278]}
+      - {min: [0.0, 20.0, -0.8722], max: [70.0, 20.75, 0.1278]}
     water: {density: 1025, gravity: 9.81, drag_coefficient: 1.0}   # drag: not in the paper (docs/ship.md)
     contact: {csh_factor: 5, friction: 0.15, radius_factor: 0.5}
-    # The energy-growth guard reads the first ship contact (energy from ~0 at rest) as an
-    # instability; off, as in plate_crack_pdfem.yaml.
-    guard: {energy_growth: 1.0e30}
   hull:
     exec: floe-hull
     geometry: bow
@@ -58,6 +82,8 @@ modules:
     ice: {thickness: 1.0, bending_strength: 2.96e6, youngs_modulus: 6.83e9, poissons_ratio: 0.25,
           density: 894, water_density: 1025, gravity: 9.81, friction: 0.15}
 exchanges:
+  - {from: fem/interface.displacement, to: pd/embedded.displacement, mapping: cell-interpolation}
+  - {from: pd/embedded.force, to: fem/interface.force, mapping: cell-interpolation}
   - {from: hull/surface.position, to: pd/hull.position, mapping: identity}
   - {from: pd/hull.force, to: hull/surface.force, mapping: identity}
 time:

@@ -35,9 +35,6 @@ modules:
     # water slows broken-off particles (quadratic drag, C_d = 1 on a d x d face).
     water: {density: 1025, gravity: 9.81, drag_coefficient: 1.0}
     contact: {csh_factor: 5, friction: 0.15, radius_factor: 0.5}   # eq. 22-28, mu (Table 2)
-    # The energy-growth guard reads the first ship contact (energy from ~0 at rest) as an
-    # instability; off, as in plate_crack_pdfem.yaml.
-    guard: {energy_growth: 1.0e30}
     threads: 1                     # 4800 particles: one thread is faster than two on the shared 2-core machine
     energy: false                  # no strain-energy scalar (halves the step time here)
   hull:
