@@ -100,7 +100,7 @@ TEST_CASE("a module started by hand over TCP joins the run", "[health]") {
   std::string dir = tempDir("tcp");
   int port = 20000 + getpid() % 20000;
   std::string ep = "tcp://127.0.0.1:" + std::to_string(port);
-  std::string cmd = "(" + bin("floe") + " run " + source("configs/oscillators.yaml") + " --out " + dir +
+  std::string cmd = std::string("(") + bin("floe") + " run " + source("configs/oscillators.yaml") + " --out " + dir +
                     "/out --quiet --set time.steps=200 --set modules.right.connect=" + ep + " & FP=$!; sleep 1; " +
                     bin("floe-oscillator") + " --connect " + ep + " --name right; wait $FP; echo rc=$?)";
   Result r = sh(cmd);
