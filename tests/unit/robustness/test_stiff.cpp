@@ -221,32 +221,31 @@ TEST_CASE("PD: dx from 1e-4 m to 2 m: stable, and the stable dt scales with dx",
   }
 }
 
+namespace {
+
+// A load of 1e300 must stop the run within a few steps, naming the module and the node or
+// particle (`what`) where the state went non-finite.
+void checkOverflow(const std::string& name, const std::string& scene, const std::string& sets,
+                   const std::string& module, const std::string& what, const std::string& label) {
+  Run x = run(name, scene, sets);
+  INFO(x.r.output);
+  CHECK(x.r.status == 1);
+  CHECK(x.r.output.find(module + ": non-finite") != std::string::npos);
+  CHECK(x.r.output.find(what + " ") != std::string::npos);
+  const int at = stoppedAtStep(x.r.output);
+  CHECK(at >= 0);
+  CHECK(at < 5);
+  row(label, "stopped at step " + std::to_string(at) + " (non-finite, " + what + " named)", "-", x.r.seconds);
+}
+
+}  // namespace
+
 TEST_CASE("an overflowing load is stopped at once, naming module, step and the node or particle", "[robustness][stiff]") {
-  {
-    Run x = run("overflow-fem", femScene(50), "--set modules.fem.forces.0.total=[0,0,-1.0e300]");
-    INFO(x.r.output);
-    CHECK(x.r.status == 1);
-    CHECK(x.r.output.find("fem: non-finite") != std::string::npos);
-    CHECK(x.r.output.find("node ") != std::string::npos);
-    const int at = stoppedAtStep(x.r.output);
-    CHECK(at >= 0);
-    CHECK(at < 5);
-    row("fem, end load 1e300 N", "stopped at step " + std::to_string(at) + " (non-finite, node named)", "-", x.r.seconds);
-  }
-  {
-    std::string scene = pdScene(1.0e-3, 50);
-    scene.replace(scene.find("    initial_velocity:"), 0, "    body_force:\n      - {min: [0, 0], max: [0.005, 0.02], value: [1.0e300, 0]}\n");
-    Run x = run("overflow-pd", scene, "");
-    INFO(x.r.output);
-    CHECK(x.r.status == 1);
-    CHECK(x.r.output.find("pd: non-finite") != std::string::npos);
-    CHECK(x.r.output.find("particle ") != std::string::npos);
-    const int at = stoppedAtStep(x.r.output);
-    CHECK(at >= 0);
-    CHECK(at < 5);
-    row("pd, body force 1e300 N/m^3", "stopped at step " + std::to_string(at) + " (non-finite, particle named)", "-",
-        x.r.seconds);
-  }
+  checkOverflow("overflow-fem", femScene(50), "--set modules.fem.forces.0.total=[0,0,-1.0e300]", "fem", "node",
+                "fem, end load 1e300 N");
+  std::string scene = pdScene(1.0e-3, 50);
+  scene.replace(scene.find("    initial_velocity:"), 0, "    body_force:\n      - {min: [0, 0], max: [0.005, 0.02], value: [1.0e300, 0]}\n");
+  checkOverflow("overflow-pd", scene, "", "pd", "particle", "pd, body force 1e300 N/m^3");
 }
 
 namespace {
