@@ -89,8 +89,10 @@ TriMesh buildBow(const BowParams& p) {
     for (int k = 0; k < nz; ++k) {
       // port: d(u) x d(z) points to +y
       quad(at(0, i, k), at(0, i + 1, k), at(0, i + 1, k + 1), at(0, i, k + 1));
-      // starboard: reversed
-      quad(at(1, i, k + 1), at(1, i + 1, k + 1), at(1, i + 1, k), at(1, i, k));
+      // starboard: reversed, and split along the mirror image of the port diagonal
+      // (i, k)-(i + 1, k + 1): the quads are twisted, so the other diagonal would put the two
+      // flanks up to 0.26 m apart ([10, 6]) and make a head-on impact lopsided.
+      quad(at(1, i, k), at(1, i, k + 1), at(1, i + 1, k + 1), at(1, i + 1, k));
     }
   for (int i = 0; i < nu; ++i) {
     // deck (normal +z) and keel (normal -z); at i = 0 port and starboard share the stem vertex

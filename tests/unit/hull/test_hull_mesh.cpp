@@ -2,12 +2,14 @@
 // refusal of broken files.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "mesh.hpp"
 
@@ -71,6 +73,55 @@ TEST_CASE("parametric bow: ~300 triangles, closed, consistently oriented, outwar
   double bbox_max_z = -1e9;
   for (std::size_t i = 0; i < m.vertexCount(); ++i) bbox_max_z = std::max(bbox_max_z, m.points[3 * i + 2]);
   CHECK(bbox_max_z == Approx(p.depth - p.draft));
+}
+
+TEST_CASE("parametric bow: port and starboard are mirror images (y -> -y), triangle by triangle") {
+  // The side quads are twisted (not planar): split along non-mirrored diagonals, the two flanks
+  // differ by up to 0.26 m at [10, 6] and a head-on impact is lopsided. Every triangle's mirror
+  // image must be a triangle of the mesh, with the orientation reversed by the reflection.
+  for (auto div : {std::pair{10, 6}, std::pair{20, 12}, std::pair{3, 2}}) {
+    BowParams p;
+    p.divisions_long = div.first;
+    p.divisions_vert = div.second;
+    TriMesh m = buildBow(p);
+    INFO("divisions " << div.first << " x " << div.second);
+    // vertex -> its mirror vertex (exact: buildBow writes +yh and -yh from the same value)
+    std::map<std::array<double, 3>, long long> byPos;
+    for (std::size_t i = 0; i < m.vertexCount(); ++i)
+      byPos[{m.points[3 * i], m.points[3 * i + 1], m.points[3 * i + 2]}] = static_cast<long long>(i);
+    std::vector<long long> mirror(m.vertexCount(), -1);
+    for (std::size_t i = 0; i < m.vertexCount(); ++i) {
+      auto it = byPos.find({m.points[3 * i], -m.points[3 * i + 1] + 0.0, m.points[3 * i + 2]});
+      if (it == byPos.end() && m.points[3 * i + 1] == 0) it = byPos.find({m.points[3 * i], 0.0, m.points[3 * i + 2]});
+      REQUIRE(it != byPos.end());
+      mirror[i] = it->second;
+    }
+    // a triangle as its cyclic vertex sequence, rotated to start at the smallest index
+    auto key = [](long long a, long long b, long long c) {
+      if (b < a && b < c) return std::array<long long, 3>{b, c, a};
+      if (c < a && c < b) return std::array<long long, 3>{c, a, b};
+      return std::array<long long, 3>{a, b, c};
+    };
+    std::map<std::array<long long, 3>, int> tris;
+    for (std::size_t t = 0; t < m.triangleCount(); ++t)
+      tris[key(m.triangles[3 * t], m.triangles[3 * t + 1], m.triangles[3 * t + 2])]++;
+    // The deck, keel and aft face are planes that the reflection maps onto themselves (normal
+    // with no y part): any split of their (planar) quads is the same surface. The flanks are not.
+    int missing = 0, flank = 0;
+    for (std::size_t t = 0; t < m.triangleCount(); ++t) {
+      const double* A = &m.points[3 * m.triangles[3 * t]];
+      const double* B = &m.points[3 * m.triangles[3 * t + 1]];
+      const double* C = &m.points[3 * m.triangles[3 * t + 2]];
+      const double ny = (B[2] - A[2]) * (C[0] - A[0]) - (B[0] - A[0]) * (C[2] - A[2]);
+      if (std::abs(ny) < 1e-12) continue;
+      ++flank;
+      // reflection reverses orientation: (a, b, c) -> (m(a), m(c), m(b))
+      auto k = key(mirror[m.triangles[3 * t]], mirror[m.triangles[3 * t + 2]], mirror[m.triangles[3 * t + 1]]);
+      if (!tris.count(k)) ++missing;
+    }
+    CHECK(flank == 4 * div.first * div.second);
+    CHECK(missing == 0);
+  }
 }
 
 TEST_CASE("parametric bow: flare angle from stem and waterline angles as in Lindqvist") {
