@@ -269,6 +269,10 @@ void PdModule::configure(const floe::Params& params) {
   threads_ = static_cast<int>(params.integer("threads", 0, 0, 1024));
   if (params.has("water")) ship_.water = parseWater(params.child("water"));
   if (params.has("contact")) ship_.contact = parseContact(params.child("contact"));
+  if (params.has("short_range")) {
+    if (cfg_.dimension != 3) params.fail("short_range", "needs dimension 3");
+    short_range_.options = parseShortRange(params.child("short_range"));
+  }
   if ((ship_.water.on || ship_.contact.configured) && cfg_.dimension != 3)
     params.fail(ship_.water.on ? "water" : "contact", "needs dimension 3");
   if (params.has("guard")) {
@@ -285,17 +289,30 @@ void PdModule::setup() {
   if (threads_ > 0) omp_set_num_threads(threads_);
   model_.build(cfg_);
   ship_.setup(model_);
-  if (ship_.water.on || ship_.contact.configured)
-    model_.external_forces = [this](std::array<std::vector<double>, 3>& f) { ship_.apply(model_, f); };
+  short_range_.setup(model_);
+  if (ship_.water.on || ship_.contact.configured || short_range_.options.on) setExternalForces();
 }
 
-double PdModule::stableTimeStep() const { return std::min(model_.stableTimeStep(), ship_.stableTimeStep(model_)); }
+void PdModule::setExternalForces() {
+  model_.external_forces = [this](std::array<std::vector<double>, 3>& f) {
+    short_range_.apply(model_, f);
+    ship_.apply(model_, f);
+  };
+}
+
+double PdModule::stableTimeStep() const {
+  double dt = model_.stableTimeStep();
+  // Eq. 14 with the springs of max_contacts short-range contacts added to the stiffest
+  // particle's bond sum: 1/dt^2 = (sum c V/xi + K_sr) / (2 rho).
+  const double ksr = short_range_.stiffnessSum(model_);
+  if (ksr > 0) dt = 1.0 / std::sqrt(1.0 / (dt * dt) + ksr / (2.0 * cfg_.density));
+  return std::min(dt, ship_.stableTimeStep(model_));
+}
 
 void PdModule::adoptMesh(const std::string& mesh, const floe::CouplingMesh& source) {
   if (mesh != "hull") throw std::runtime_error("pd: adopts only mesh 'hull', not '" + mesh + "'");
   ship_.adoptHull(source);
-  if (!model_.external_forces)
-    model_.external_forces = [this](std::array<std::vector<double>, 3>& f) { ship_.apply(model_, f); };
+  if (!model_.external_forces) setExternalForces();
 }
 
 floe::CouplingMesh PdModule::couplingMesh(const std::string& mesh) {
@@ -537,6 +554,7 @@ void PdModule::scalars(floe::Scalars& out) const {
   }
   if (probe_.on) out.set("tip_deflection", probeValue());
   ship_.scalars(out);
+  short_range_.scalars(out);
 }
 
 void PdModule::writeOutput(const floe::OutputRequest& request) {
@@ -596,6 +614,7 @@ void PdModule::saveCheckpoint(const std::string& path) const {
   floe::CheckpointWriter w(path, "floe-pd");
   model_.saveState(w);
   ship_.saveState(w);
+  short_range_.saveState(w);
   const double state[] = {dt_, static_cast<double>(steps_), guard_.e0, guard_.work, guard_.work_abs, guard_.floor};
   w.put("module_state", state);
   w.putText("fields", writer_.snapshot());
@@ -606,6 +625,7 @@ void PdModule::restoreCheckpoint(const std::string& path) {
   floe::CheckpointReader r(path, "floe-pd");
   model_.restoreState(r, path);
   ship_.restoreState(r);
+  short_range_.restoreState(r);
   double state[6];
   r.get("module_state", state);
   if (state[0] != dt_) throw std::runtime_error("pd: checkpoint " + path + " was written with another dt");
@@ -621,6 +641,7 @@ std::map<std::string, double> PdModule::finalize() {
   if (writer_.isOpen()) writer_.close();
   auto r = summary();
   ship_.results(r);
+  short_range_.results(r);
   return r;
 }
 

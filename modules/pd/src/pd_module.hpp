@@ -9,6 +9,7 @@
 #include "floe/output.hpp"
 #include "floe/params.hpp"
 #include "contact.hpp"
+#include "short_range.hpp"
 #include "pd_model.hpp"
 
 namespace floe::pd {
@@ -79,8 +80,10 @@ class PdModule : public floe::Module {
   GuardOptions guard_;
   double stable_dt_ = 0;
   void checkGuards(const floe::StepInfo& step);
+  void setExternalForces();  // Model::external_forces: short-range, then water and hull contact
   Model model_;
   ShipIce ship_;  // water (gravity, buoyancy) and hull contact: contact.hpp
+  ShortRange short_range_;  // particle-particle contact of broken ice: short_range.hpp
   double dt_ = 0;
   std::uint64_t steps_ = 0;
   floe::FieldSeriesWriter writer_;

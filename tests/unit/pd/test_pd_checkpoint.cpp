@@ -286,3 +286,21 @@ TEST_CASE("PD checkpoint of another resolution is refused with a clear message",
   }
   CHECK_THROWS_WITH(fine.restoreCheckpoint(other), Catch::Contains("not 'floe-pd'"));
 }
+
+TEST_CASE("PD checkpoint: short-range forces between broken particles restart bitwise (the list is rebuilt)",
+          "[pd][checkpoint][short_range]") {
+  const std::string yaml = std::string(kShipYaml) + "short_range: {coefficient: 15}\n";
+  checkRestart("ship_short_range", {yaml, true}, 500, 250, 50);
+  // The run must exercise the force: broken particles came within the contact distance.
+  PdModule m;
+  double dt = 0;
+  Result r;
+  start(m, {yaml, true}, dt);
+  const fs::path dir = fs::temp_directory_path() / "floe_pd_checkpoint_sr_pairs";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  drive(m, {yaml, true}, dt, 0, 500, 500, 500, dir.string(), r);
+  collect(m, r);
+  INFO("short_range_max_pairs " << r.final["short_range_max_pairs"]);
+  CHECK(r.final["short_range_max_pairs"] > 0);
+}
