@@ -103,7 +103,8 @@ Description Hull::describe() const {
                {{"position", 3, true, FieldTiming::State, false, "m"},
                 {"force", 3, false, FieldTiming::Response, true, "N"}}}};
   d.results = {"mean_ice_force_x_N", "max_ice_force_x_N", "std_ice_force_x_N", "mean_ice_resistance_N",
-               "max_ice_resistance_N", "std_ice_resistance_N", "ice_contact_time_s", "hull_triangles",
+               "max_ice_resistance_N", "std_ice_resistance_N", "ice_contact_time_s",
+               "time_averaged_ice_resistance_N", "first_ice_contact_s", "hull_triangles",
                "hull_volume_m3", "speed_m_per_s"};
   // With an `ice:` block: Lindqvist (1989) for this hull, speed and ice (`floe lindqvist` looks
   // for a module that declares lindqvist_total_N).
@@ -203,6 +204,7 @@ void Hull::advance(const StepInfo& step) {
   forceAndMoment(pts, force_in_, ref, F_, M_);
   double mag = std::sqrt(F_[0] * F_[0] + F_[1] * F_[1] + F_[2] * F_[2]);
   if (mag > c_.contact_threshold_N) {
+    if (first_contact_step_ < 0) first_contact_step_ = static_cast<std::int64_t>(step.step);
     fx_.add(F_[0]);
     resistance_.add(-(F_[0] * c_.heading[0] + F_[1] * c_.heading[1] + F_[2] * c_.heading[2]));
   }
@@ -249,6 +251,13 @@ std::map<std::string, double> Hull::finalize() {
           {"max_ice_resistance_N", any ? resistance_.max : 0.0},
           {"std_ice_resistance_N", any ? resistance_.stddev() : 0.0},
           {"ice_contact_time_s", dt_ > 0 ? double(fx_.contact_steps) * dt_ : nan},
+          // The paper's "average ice force during the period of ship-ice interaction" (Table 5):
+          // every step from the first contact to the end, steps without contact as zero.
+          {"time_averaged_ice_resistance_N",
+           any && steps_done_ > static_cast<std::uint64_t>(first_contact_step_)
+               ? resistance_.sum / double(steps_done_ - static_cast<std::uint64_t>(first_contact_step_))
+               : 0.0},
+          {"first_ice_contact_s", any ? double(first_contact_step_) * dt_ : nan},
           {"hull_triangles", double(local_.triangleCount())},
           {"hull_volume_m3", signedVolume(local_)},
           {"speed_m_per_s", c_.speed}};
@@ -275,6 +284,8 @@ void Hull::saveCheckpoint(const std::string& path) const {
   w.put("contact_steps", std::span<const std::int64_t>(counts, 2));
   const double stats[6] = {fx_.sum, fx_.sum2, fx_.max, resistance_.sum, resistance_.sum2, resistance_.max};
   w.put("stats", std::span<const double>(stats, 6));
+  const std::int64_t first[1] = {first_contact_step_};
+  w.put("first_contact_step", std::span<const std::int64_t>(first, 1));
   w.putText("fields", writer_.isOpen() ? writer_.snapshot() : resume_fields_);
   w.commit();
 }
@@ -312,6 +323,11 @@ void Hull::restoreCheckpoint(const std::string& path) {
   resistance_.contact_steps = static_cast<std::size_t>(counts[1]);
   fx_.sum = stats[0], fx_.sum2 = stats[1], fx_.max = stats[2];
   resistance_.sum = stats[3], resistance_.sum2 = stats[4], resistance_.max = stats[5];
+  if (!r.has("first_contact_step"))
+    throw std::runtime_error("hull: checkpoint " + path + " has no first_contact_step (written by an older floe-hull)");
+  std::int64_t first[1];
+  r.get("first_contact_step", std::span<std::int64_t>(first, 1));
+  first_contact_step_ = first[0];
   if (writer_.isOpen()) writer_.close();
   resume_fields_ = r.text("fields");
 }

@@ -85,6 +85,7 @@ class Hull : public Module {
   std::vector<double> force_in_;       // per vertex, of the current step
   std::array<double, 3> F_{0, 0, 0}, M_{0, 0, 0};
   LoadStats fx_, resistance_;
+  std::int64_t first_contact_step_ = -1;  // step of the first ice contact (-1: none yet)
   bool lindqvist_on_ = false;          // the section has an `ice:` block
   LindqvistResult lindqvist_;
   FieldSeriesWriter writer_;

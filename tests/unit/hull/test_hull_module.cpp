@@ -55,6 +55,8 @@ TEST_CASE("hull moves at the prescribed speed (knots = 1852/3600 m/s)") {
   auto r = h.finalize();
   CHECK(r.at("mean_ice_force_x_N") == 0.0);  // no contact
   CHECK(r.at("ice_contact_time_s") == 0.0);
+  CHECK(r.at("time_averaged_ice_resistance_N") == 0.0);
+  CHECK(std::isnan(r.at("first_ice_contact_s")));  // null in summary.json
   CHECK(r.at("speed_m_per_s") == Approx(v));
 }
 
@@ -130,6 +132,9 @@ TEST_CASE("ice load scalars and statistics over the contact interval") {
   CHECK(r.at("mean_ice_resistance_N") == Approx(200.0));  // heading +x: resistance = -Fx
   CHECK(r.at("max_ice_resistance_N") == Approx(300.0));
   CHECK(r.at("ice_contact_time_s") == Approx(3 * dt));
+  // from the first contact (step 2) to the end (6 steps): (100 + 200 + 300 + 0) / 4
+  CHECK(r.at("time_averaged_ice_resistance_N") == Approx(150.0));
+  CHECK(r.at("first_ice_contact_s") == Approx(2 * dt));
 }
 
 TEST_CASE("hull scene errors name the key") {

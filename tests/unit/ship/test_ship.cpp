@@ -130,6 +130,19 @@ TEST_CASE("ship_ice_small (coarse) through floe: ice load against the motion, ac
   CHECK(jsonNumber(s, "mean_ice_force_x_N") < 0);
   CHECK(jsonNumber(s, "max_ice_force_x_N") > -1e300);
   CHECK(jsonNumber(s, "std_ice_force_x_N") >= 0);
+  // The time-averaged resistance from the first contact (steps without contact as zero): the
+  // records of every step give the same average.
+  std::size_t i0 = 0;
+  while (i0 < hx.size() && hx[i0] == 0 && hy[i0] == 0 && hz[i0] == 0) ++i0;
+  REQUIRE(i0 < hx.size());
+  double rsum = 0;
+  for (std::size_t i = i0; i < hx.size(); ++i) rsum -= hx[i];
+  const double ta = rsum / static_cast<double>(hx.size() - i0);
+  INFO("first contact at record " << i0 << ", time average " << ta << " N");
+  CHECK(ta > 0);
+  CHECK(jsonNumber(s, "time_averaged_ice_resistance_N") == Approx(ta).epsilon(1e-9));
+  CHECK(jsonNumber(s, "time_averaged_ice_resistance_N") < jsonNumber(s, "mean_ice_resistance_N") * (1 + 1e-12));
+  CHECK(jsonNumber(s, "first_ice_contact_s") > 0);
   // Lindqvist's keys: in summary.json, equal to `floe lindqvist` for the same scene.
   const auto lq = floe::test::sh(bin + "/floe lindqvist " + FLOE_SOURCE_DIR + "/configs/ship_ice_small.yaml" +
                                  " --set modules.hull.start_position=[0.18,0.0,0.0]");
