@@ -234,8 +234,10 @@ void Hull::writeOutput(const OutputRequest& r) {
   }
   if (!writer_.isOpen()) writer_.open(r.dir, r.name);
   std::vector<double> pts = positionsAt(r.time);
-  writer_.beginStep(r.time);
+  // The mesh first: beginStep takes the current mesh for the step (set after it, the step would
+  // keep the previous output's hull position).
   writer_.setMesh(pts, Topology::Triangle, local_.triangles);
+  writer_.beginStep(r.time);
   writer_.pointField("force", force_in_, 3);
   writer_.endStep();
   if (r.last) writer_.close();

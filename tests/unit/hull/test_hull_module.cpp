@@ -281,3 +281,38 @@ TEST_CASE("a hull checkpoint of another hull mesh or dt is refused with a clear 
   }
   fs::remove_all(base);
 }
+
+TEST_CASE("hull field output: each output's geometry is the hull at that output's time", "[hull][output]") {
+  // (The step used to take the mesh of the previous output: ParaView showed the hull one output
+  // behind the ice.)
+  const std::string base = cptest::freshDir("hull-xdmf-time");
+  std::filesystem::create_directories(base);
+  Hull h;
+  HullDriver d;
+  d.dir = base;
+  d.steps = 12;  // outputs after steps 4, 8, 12
+  startHull(h, "speed_m_per_s: 5\nstart_position: [-5, 0, 0]\n", d.dt);
+  d.run(h, 0, d.steps);
+  const std::string xdmf = cptest::text(base + "/hull.xdmf");
+  const auto sets = cptest::datasets(base + "/hull_fields.h5");
+  std::size_t at = 0;
+  int outputs = 0;
+  while ((at = xdmf.find("<Time Value=\"", at)) != std::string::npos) {
+    at += 13;
+    const double t = std::stod(xdmf.substr(at));
+    const std::size_t g = xdmf.find("<Geometry", at);
+    REQUIRE(g != std::string::npos);
+    const std::size_t p0 = xdmf.find("hull_fields.h5:", g) + 15, p1 = xdmf.find('<', p0);
+    std::string path = xdmf.substr(p0, p1 - p0);
+    if (!path.empty() && path[0] == '/') path = path.substr(1);
+    INFO("output at t = " << t << ": geometry " << path);
+    REQUIRE(sets.count(path));
+    const auto& bytes = sets.at(path);
+    REQUIRE(bytes.size() == 3 * h.localMesh().vertexCount() * sizeof(double));
+    double x0;
+    std::memcpy(&x0, bytes.data(), sizeof x0);
+    CHECK(x0 == Approx(h.localMesh().points[0] - 5.0 + 5.0 * t).margin(1e-12));
+    ++outputs;
+  }
+  CHECK(outputs == 3);
+}
