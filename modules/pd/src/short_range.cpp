@@ -170,14 +170,15 @@ void ShortRange::apply(const Model& m, std::array<std::vector<double>, 3>& f) {
   const std::uint32_t* st = start_.data();
   const std::uint32_t* nb = nbr_.data();
   const double* dd = dist_.data();
-  std::int64_t pairs = 0;
+  std::int64_t pairs = 0, most = 0;
   double fmax = 0;
-#pragma omp parallel for schedule(dynamic, 512) reduction(+ : pairs) reduction(max : fmax)
+#pragma omp parallel for schedule(dynamic, 512) reduction(+ : pairs) reduction(max : fmax, most)
   for (std::size_t k = 0; k < n; ++k) {
     if (st[k] == st[k + 1]) continue;
     const std::uint32_t g = s[k];
     const double xi = rx[k] + ux[g], yi = ry[k] + uy[g], zi = rz[k] + uz[g];
     double fx = 0, fy = 0, fz = 0;
+    std::int64_t touching = 0;
     for (std::uint32_t e = st[k]; e < st[k + 1]; ++e) {
       const std::uint32_t j = nb[e], gj = s[j];
       const double ex = xi - (rx[j] + ux[gj]), ey = yi - (ry[j] + uy[gj]), ez = zi - (rz[j] + uz[gj]);
@@ -185,6 +186,7 @@ void ShortRange::apply(const Model& m, std::array<std::vector<double>, 3>& f) {
       if (!(r2 < d * d) || !(r2 > 0)) continue;
       const double r = std::sqrt(r2);
       const double w = kc * (d - r) / r;  // repulsive, along y_i - y_j
+      ++touching;
       fx += w * ex;
       fy += w * ey;
       fz += w * ez;
@@ -196,8 +198,10 @@ void ShortRange::apply(const Model& m, std::array<std::vector<double>, 3>& f) {
     F[0][g] += fx;
     F[1][g] += fy;
     F[2][g] += fz;
+    most = std::max(most, touching);
   }
   pairs_ = pairs;
+  max_contacts_ = std::max(max_contacts_, most);
   max_pairs_ = std::max(max_pairs_, pairs);
   max_force_ = std::max(max_force_, fmax);
 }
@@ -210,11 +214,14 @@ void ShortRange::results(std::map<std::string, double>& r) const {
   if (!options.on) return;
   r["short_range_max_pairs"] = static_cast<double>(max_pairs_);
   r["short_range_max_pair_force_N"] = max_force_;
+  // Most contacts one particle had at once: the stable dt assumed options.max_contacts.
+  r["short_range_max_contacts_per_particle"] = static_cast<double>(max_contacts_);
 }
 
 void ShortRange::saveState(floe::CheckpointWriter& w) const {
   if (!options.on) return;
-  const double state[] = {static_cast<double>(pairs_), static_cast<double>(max_pairs_), max_force_};
+  const double state[] = {static_cast<double>(pairs_), static_cast<double>(max_pairs_), max_force_,
+                          static_cast<double>(max_contacts_)};
   w.put("short_range_state", state);
 }
 
@@ -222,8 +229,9 @@ void ShortRange::restoreState(const floe::CheckpointReader& r) {
   if (!options.on) return;
   if (!r.has("short_range_state"))
     throw std::runtime_error("pd: checkpoint has no short-range state, this scene has short_range");
-  double state[3];
+  double state[4];
   r.get("short_range_state", state);
+  max_contacts_ = static_cast<std::int64_t>(state[3]);
   pairs_ = static_cast<std::int64_t>(state[0]);
   max_pairs_ = static_cast<std::int64_t>(state[1]);
   max_force_ = state[2];

@@ -64,6 +64,7 @@ class ShortRange {
   void scalars(floe::Scalars& out) const;
   void results(std::map<std::string, double>& r) const;
   std::int64_t pairs() const { return pairs_; }  // pairs in contact in the last step (each once)
+  std::int64_t maxContacts() const { return max_contacts_; }  // most contacts of one particle so far
   std::size_t listedPairs() const { return nbr_.size() / 2; }
   std::int64_t rebuilds() const { return rebuilds_; }
   // Restart: the diagnostics; the list is rebuilt at the next step.
@@ -83,7 +84,7 @@ class ShortRange {
   std::vector<std::uint32_t> order_;              // build scratch: particles by cell key
   double dx_ = 0, delta_ = 1, V_ = 0, c_ = 0, skin_ = 0, cell_ = 1;
   bool built_ = false;
-  std::int64_t pairs_ = 0, max_pairs_ = 0, rebuilds_ = 0;
+  std::int64_t pairs_ = 0, max_pairs_ = 0, rebuilds_ = 0, max_contacts_ = 0;
   double max_force_ = 0;  // largest pair force [N]
 };
 

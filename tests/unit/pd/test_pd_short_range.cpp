@@ -44,7 +44,7 @@ struct Run {
   double momentum_max = 0;       // largest |total x momentum| over the run [kg m/s]
   double vA = 0, vB = 0;         // final mean x velocity of each block
   double centreA = 0, centreB = 0;
-  std::int64_t max_pairs = 0;
+  std::int64_t max_pairs = 0, max_contacts = 0;
   std::vector<double> u;         // final ux of every particle
 };
 
@@ -78,6 +78,7 @@ Run collide(bool short_range, int threads, int steps = 800) {
     r.momentum_max = std::max(r.momentum_max, std::abs(p));
     r.max_pairs = std::max(r.max_pairs, sr.pairs());
   }
+  r.max_contacts = sr.maxContacts();
   int nA = 0, nB = 0;
   for (std::uint32_t g : sites) {
     const bool a = m.position(g)[0] < 6;
@@ -123,6 +124,8 @@ TEST_CASE("short-range: unbonded blocks bounce instead of passing through; momen
   INFO("with short-range: gap min " << hit.gap_min << " m, v " << hit.vA << " / " << hit.vB << " m/s, pairs "
                                     << hit.max_pairs);
   CHECK(hit.max_pairs >= 16);            // the 4 x 4 facing particles touched
+  CHECK(hit.max_contacts >= 1);          // each has a few partners, fewer than the dt assumes
+  CHECK(hit.max_contacts <= 12);
   CHECK(hit.gap_min > 0.5);              // never closer than half a spacing (d_ij = 1.35 m)
   CHECK(hit.gap_min < 1.35);             // but they did come within the contact distance
   CHECK(hit.centreA < hit.centreB);
