@@ -60,6 +60,7 @@ modules:
       - {min: [0.0, 20.0, -0.8722], max: [70.0, 20.75, 0.1278]}
     water: {density: 1025, gravity: 9.81, drag_coefficient: 1.0}   # drag: not in the paper (docs/ship.md)
     contact: {csh_factor: 5, friction: 0.15, radius_factor: 0.5}
+    short_range: {coefficient: 15, distance_factor: 1.35, reference_fraction: 0.9}   # broken ice repels (docs/ship.md)
   hull:
     exec: floe-hull
     geometry: bow
@@ -71,7 +72,7 @@ modules:
       draft: 8.0
       stem_angle_deg: 20.0
       waterline_angle_deg: 24.0
-      divisions: [20, 12]          # not [10, 6]: that bow is lopsided by 0.26 m at the stem (docs/ship.md)
+      divisions: [20, 12]          # 1062 triangles: waterline within 0.010 m of the exact bow ([10, 6]: 0.083 m)
     start_position: [-0.6, 0.0, 0.0]
     heading: [1.0, 0.0, 0.0]
     speed_knots: 3.0

@@ -35,6 +35,9 @@ modules:
     # water slows broken-off particles (quadratic drag, C_d = 1 on a d x d face).
     water: {density: 1025, gravity: 9.81, drag_coefficient: 1.0}
     contact: {csh_factor: 5, friction: 0.15, radius_factor: 0.5}   # eq. 22-28, mu (Table 2)
+    # Broken particles repel each other instead of passing through (Silling & Askari 2005;
+    # modules/pd/src/short_range.hpp): the stable dt is that of 12 such contacts per particle.
+    short_range: {coefficient: 15, distance_factor: 1.35, reference_fraction: 0.9}
     threads: 1                     # 4800 particles: one thread is faster than two on the shared 2-core machine
     energy: false                  # no strain-energy scalar (halves the step time here)
   hull:
@@ -48,10 +51,9 @@ modules:
       draft: 8.0
       stem_angle_deg: 20.0
       waterline_angle_deg: 24.0
-      # 20 x 12 panels (1160 triangles) instead of the paper's ~300: the bow's quads are twisted
-      # and split along different diagonals on the two sides, so with [10, 6] the starboard flank
-      # at y = -0.75 m stands 0.26 m ahead of the port one (the contact radius is 0.25 m): a
-      # lopsided first impact. [20, 12]: 0.016 m. docs/ship.md.
+      # 20 x 12 panels (1062 triangles) instead of the paper's ~300: the faceted waterline is
+      # within 0.010 m of the exact bow, against 0.083 m with [10, 6] (the contact radius is
+      # 0.25 m). Both are mirror-symmetric (port and starboard facets mirror each other).
       divisions: [20, 12]
     start_position: [-0.6, 0.0, 0.0]   # stem on the waterline 0.6 m before the ice edge
     heading: [1.0, 0.0, 0.0]
@@ -68,7 +70,7 @@ exchanges:
 time:
   dt: auto
   safety: 0.8
-  steps: 68000                     # 6.0 s at the auto dt 8.797e-5 s (0.8 x 1.0996e-4)
+  steps: 84200                     # 6.0 s at the auto dt 7.129e-5 s (0.8 x pd's 8.911e-5)
 output:
   interval: 10
   fields: 5000

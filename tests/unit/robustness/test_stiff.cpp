@@ -305,8 +305,8 @@ double contactDt(double dx, double csh_factor) {
   return std::sqrt(894 * dx * dx * dx / (cshV2(dx, csh_factor) / (0.5 * dx)));
 }
 
-// Shortened ship_ice_small: 3 kn bow whose stem starts 0.22 m (x thickness) into the sheet's
-// x = 0 edge (first contact after ~30 steps at 3 kn), the PD energy-balance guard on at its
+// Shortened ship_ice_small: 3 kn bow whose stem starts 0.245 m (0.22 h in the thickness sweep) into the sheet's
+// x = 0 edge (first contact after a few steps at 3 kn), the PD energy-balance guard on at its
 // default (the file switches it off), every step recorded, no fields.
 const std::vector<std::string> kShip = {"modules.pd.guard.energy_growth=2", "modules.pd.guard.window=1",
                                         "output.interval=1", "output.fields=0"};
@@ -404,7 +404,7 @@ TEST_CASE("ship-ice: ice 0.25 .. 3 m thick floats at rest, then the bow's contac
     };
     std::vector<std::string> kv = {"modules.pd.dx=" + fmt("%.17g", dx), "modules.pd.origin=[0,0," + fmt("%.17g", zb) + "]",
                                    "modules.hull.ice.thickness=" + fmt("%.17g", h),
-                                   "modules.hull.start_position=[" + fmt("%.17g", 0.22 * h) + ",0,0]", "time.steps=300"};
+                                   "modules.hull.start_position=[" + fmt("%.17g", 0.22 * h) + ",0,0]", "time.steps=380"};
     const std::pair<std::string, std::string> boxes[] = {box(0, -W / 2, zb, L, W / 2, zt), box(L - d, -W / 2, zb, L, W / 2, zt),
                                                          box(0, -W / 2, zb, L, -W / 2 + d, zt), box(0, W / 2 - d, zb, L, W / 2, zt)};
     for (int i = 0; i < 4; ++i) {
@@ -451,12 +451,12 @@ TEST_CASE("ship-ice: ice 0.25 .. 3 m thick floats at rest, then the bow's contac
 TEST_CASE("ship-ice: ship 1, 3, 7, 15 kn: the contact is stable", "[robustness][stiff][ship]") {
   for (double kn : {1.0, 3.0, 7.0, 15.0}) {
     Run x = runFile("speed", "configs/ship_ice_small.yaml",
-                    shipSets({"modules.hull.speed_knots=" + fmt("%g", kn), "modules.hull.start_position=[0.22,0,0]", "time.steps=400"}));
+                    shipSets({"modules.hull.speed_knots=" + fmt("%g", kn), "modules.hull.start_position=[0.245,0,0]", "time.steps=500"}));
     INFO(x.r.output);
     REQUIRE(x.r.status == 0);
     const ShipStats s = shipStats(x);
     requireContactStable(x, s, 0.5, 5);
-    row("ship " + fmt("%g", kn) + " kn (ship_ice_small, stem 0.22 m into the edge, 400 steps, first contact at step " +
+    row("ship " + fmt("%g", kn) + " kn (ship_ice_small, stem 0.245 m into the edge, 500 steps, first contact at step " +
             std::to_string(s.first_contact) + ")",
         contactOutcome(x, s, 0.5, 5), "-", x.r.seconds);
   }
@@ -466,8 +466,8 @@ TEST_CASE("ship-ice: contact stiffness 1, 5, 20, 100 c: the stable dt follows th
   double bond_dt = 0;
   for (double f : {1.0, 5.0, 20.0, 100.0}) {
     Run x = runFile("csh", "configs/ship_ice_small.yaml",
-                    shipSets({"modules.pd.contact.csh_factor=" + fmt("%g", f), "modules.hull.start_position=[0.22,0,0]",
-                              "time.steps=300"}));
+                    shipSets({"modules.pd.contact.csh_factor=" + fmt("%g", f), "modules.hull.start_position=[0.245,0,0]",
+                              "time.steps=380"}));
     INFO(x.r.output);
     REQUIRE(x.r.status == 0);
     const double stable = summaryNumber(x.summary, "stable_dt");
@@ -476,26 +476,27 @@ TEST_CASE("ship-ice: contact stiffness 1, 5, 20, 100 c: the stable dt follows th
     CHECK(std::abs(stable / expect - 1) < 1e-4);
     const ShipStats s = shipStats(x);
     requireContactStable(x, s, 0.5, f);
-    row("contact csh_factor " + fmt("%g", f) + " (3 kn, 300 steps; pd stable dt " + fmt("%.3e", stable) + " s = min(bonds " +
+    row("contact csh_factor " + fmt("%g", f) + " (3 kn, 380 steps; pd stable dt " + fmt("%.3e", stable) + " s = min(bonds " +
             fmt("%.3e", bond_dt) + ", contact " + fmt("%.3e", contactDt(0.5, f)) + "), dt " +
             fmt("%.3e", summaryNumber(x.summary, "dt")) + " s)",
         contactOutcome(x, s, 0.5, f), "stable dt vs min(bonds, contact): " + fmt("%.1e", std::abs(stable / expect - 1)),
         x.r.seconds);
   }
-  // csh_factor 100 with the bond-limited dt (0.8 x 1.0996e-4 s, 1.49 x the contact limit).
+  // csh_factor 100 with the bond-limited dt (0.8 x 8.911e-5 s: bonds + short-range springs; 1.21 x the
+  // contact limit 5.89e-5 s).
   const std::string over = "time.dt=" + fmt("%.17g", 0.8 * bond_dt);
   {
     Run x = runFile("csh-over", "configs/ship_ice_small.yaml",
-                    shipSets({"modules.pd.contact.csh_factor=100", "modules.hull.start_position=[0.22,0,0]", "time.steps=300", over}));
+                    shipSets({"modules.pd.contact.csh_factor=100", "modules.hull.start_position=[0.245,0,0]", "time.steps=300", over}));
     INFO(x.r.output);
     CHECK(x.r.status == 1);
     CHECK(x.r.output.find("is above the stable limit") != std::string::npos);
-    row("contact csh_factor 100, dt = 0.8 x bond limit (1.49 x contact limit)", "refused (time.dt: ... above the stable limit)",
+    row("contact csh_factor 100, dt = 0.8 x bond limit (1.21 x contact limit)", "refused (time.dt: ... above the stable limit)",
         "-", x.r.seconds);
   }
   {
     Run x = runFile("csh-forced", "configs/ship_ice_small.yaml",
-                    shipSets({"modules.pd.contact.csh_factor=100", "modules.hull.start_position=[0.22,0,0]", "time.steps=300", over,
+                    shipSets({"modules.pd.contact.csh_factor=100", "modules.hull.start_position=[0.245,0,0]", "time.steps=300", over,
                               "time.force_dt=true"}));
     INFO(x.r.output);
     CHECK(x.r.status == 1);
