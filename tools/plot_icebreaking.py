@@ -4,7 +4,7 @@ from above at their current positions, coloured by damage (eq. 5), at several fi
 the hull's waterline (its triangles cut by the plane z = WATERLINE) drawn over them.
 
     /usr/bin/python3 tools/plot_icebreaking.py OUT_DIR [--panels 8] [--times T ...]
-                                               [--waterline 0] [--out icebreaking.png]
+                                               [--waterline 0] [--out icebreaking.png] [--dpi 110]
 
 Reads DIR/pd.xdmf + pd_fields.h5 and DIR/hull.xdmf + hull_fields.h5 (field outputs: the scene's
 output.fields). Particles that sank below the sheet (z < bottom - 0.5 m) are drawn grey: broken
@@ -71,6 +71,7 @@ def main():
     ap.add_argument("--times", type=float, nargs="*", help="output times to show (nearest output each)")
     ap.add_argument("--waterline", type=float, default=0.0, help="z of the still-water level [m]")
     ap.add_argument("--out", default=None)
+    ap.add_argument("--dpi", type=int, default=110)
     a = ap.parse_args()
     pd_grids = grids(os.path.join(a.dir, "pd.xdmf"))
     hull_path = os.path.join(a.dir, "hull.xdmf")
@@ -122,7 +123,7 @@ def main():
     fig.suptitle(f"{os.path.basename(os.path.abspath(a.dir))}: ice seen from above (x, y [m]), hull waterline in black",
                  fontsize=10)
     out = a.out or os.path.join(a.dir, "icebreaking.png")
-    fig.savefig(out, dpi=110)
+    fig.savefig(out, dpi=a.dpi, bbox_inches="tight")
     print(out)
 
 

@@ -194,3 +194,25 @@ TEST_CASE("floe lindqvist: the ship scenes' hull reports Lindqvist, for the PD s
   CHECK(none.status == 1);
   CHECK_THAT(none.output, Catch::Contains("pd_only.yaml:2") && Catch::Contains("hull"));
 }
+
+TEST_CASE("the ship plot tools run on a ship scene's output (ice_load, pd_damage, icebreaking PNG)", "[ship][tools]") {
+  const std::string bin = FLOE_BIN_DIR;
+  const auto out = fs::temp_directory_path() / "floe_ship_tools_test";
+  fs::remove_all(out);
+  const std::string run = bin + "/floe run " + FLOE_SOURCE_DIR + "/configs/ship_ice_small.yaml --out " + out.string() +
+                          " --set modules.hull.start_position=[0.18,0.0,0.0] --set time.steps=600" +
+                          " --set output.fields=200 --quiet > " + out.string() + ".log 2>&1";
+  INFO(run);
+  REQUIRE(std::system(run.c_str()) == 0);
+  const std::string tools = std::string(FLOE_SOURCE_DIR) + "/tools/";
+  for (const char* tool : {"plot_ice_load.py", "plot_damage.py", "plot_icebreaking.py"}) {
+    const auto r = floe::test::sh("/usr/bin/python3 " + tools + tool + " " + out.string());
+    INFO(tool << ": " << r.output);
+    CHECK(r.status == 0);
+  }
+  for (const char* png : {"ice_load.png", "pd_damage.png", "icebreaking.png"}) {
+    INFO(png);
+    CHECK(fs::exists(out / png));
+    CHECK(fs::file_size(out / png) > 10000);
+  }
+}
