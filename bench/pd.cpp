@@ -12,11 +12,12 @@
 
 #include "bench.hpp"
 #include "pd_model.hpp"
+#include "short_range.hpp"
 
 namespace {
 
 int runPd(int argc, char** argv) {
-  int nx = 280, ny = 160, nz = 4, steps = 50, correction = 1, energy = 0;
+  int nx = 280, ny = 160, nz = 4, steps = 50, correction = 1, energy = 0, short_range = 0;
   double amp = 5.0e-7;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -30,11 +31,13 @@ int runPd(int argc, char** argv) {
     else if (a == "--steps") steps = std::atoi(next());
     else if (a == "--correction") correction = std::atoi(next());
     else if (a == "--energy") energy = std::atoi(next());
+    else if (a == "--short-range") short_range = std::atoi(next());
     else if (a == "--amp") amp = std::atof(next());
     else if (a == "pd") continue;
     else {
       std::fprintf(stderr,
-                   "usage: floe-bench pd [--nx N] [--ny N] [--nz N] [--steps N] [--correction 0|1] [--energy 0|1] [--amp M]\n");
+                   "usage: floe-bench pd [--nx N] [--ny N] [--nz N] [--steps N] [--correction 0|1] [--energy 0|1] "
+                   "[--short-range 0|1] [--amp M]\n");
       return 2;
     }
   }
@@ -58,6 +61,12 @@ int runPd(int argc, char** argv) {
   std::mt19937_64 rng(4928459);
   std::uniform_real_distribution<double> U(-amp, amp);
   for (auto g : m.particleSites()) { m.ux()[g] = U(rng); m.uy()[g] = U(rng); m.uz()[g] = U(rng); }
+  // --short-range 1: the short-range forces of the ship scenes (short_range.hpp), as LAMMPS'
+  // peri/pmb always computes them; in this intact block their list stays empty.
+  floe::pd::ShortRange sr;
+  sr.options.on = short_range != 0;
+  sr.setup(m);
+  if (sr.options.on) m.external_forces = [&](std::array<std::vector<double>, 3>& f) { sr.apply(m, f); };
   const double dt = 3.9e-5;
   m.initialize(dt);
   m.step(0, dt);  // warm-up
@@ -69,13 +78,14 @@ int runPd(int argc, char** argv) {
   const double sps = wall / steps;
   std::printf(
       "{\"particles\": %.0f, \"bonds_per_particle\": %.4f, \"stencil\": %d, \"steps\": %d, \"threads\": %d, "
-      "\"surface_correction\": %d, \"energy\": %d, \"s_per_step\": %.6e, \"particle_steps_per_s\": %.6e, "
+      "\"surface_correction\": %d, \"energy\": %d, \"short_range\": %d, \"short_range_pairs_listed\": %zu, \"s_per_step\": %.6e, \"particle_steps_per_s\": %.6e, "
       "\"bond_updates_per_s\": %.6e, \"bytes_per_particle\": %.1f, \"broken_bonds\": %lld, \"stable_dt\": %.4e}\n",
-      n, bpp, m.stencilSize(), steps, omp_get_max_threads(), correction, energy, sps, n / sps, n * bpp / sps,
+      n, bpp, m.stencilSize(), steps, omp_get_max_threads(), correction, energy, short_range, sr.listedPairs(), sps, n / sps, n * bpp / sps,
       static_cast<double>(m.bytesAllocated()) / n, static_cast<long long>(m.brokenBonds()), m.stableTimeStep());
   return 0;
 }
 
 }  // namespace
 
-FLOE_BENCH("pd", "PD kernel throughput: --nx --ny --nz --steps [--correction 0|1] [--energy 0|1]", runPd);
+FLOE_BENCH("pd", "PD kernel throughput: --nx --ny --nz --steps [--correction 0|1] [--energy 0|1] [--short-range 0|1]",
+           runPd);
