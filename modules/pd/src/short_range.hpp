@@ -21,20 +21,12 @@
 // rebuilt (a restart rebuilds it and continues bitwise).
 #pragma once
 
-#include <array>
-#include <cstdint>
 #include <map>
 #include <string>
-#include <vector>
 
 #include "floe/module.hpp"
 #include "floe/params.hpp"
-#include "pd_model.hpp"
-
-namespace floe {
-class CheckpointWriter;
-class CheckpointReader;
-}  // namespace floe
+#include "pd_model.hpp"  // Model; forward-declares floe::CheckpointWriter / CheckpointReader
 
 namespace floe::pd {
 
