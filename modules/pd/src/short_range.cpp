@@ -67,7 +67,10 @@ double ShortRange::stiffnessSum(const Model& m) const {
 void ShortRange::rebuild(const Model& m) {
   const auto& u = m.displacement();
   const std::size_t n = sites_.size();
-  for (int d = 0; d < 3; ++d) at_build_[d].resize(n);
+  for (int d = 0; d < 3; ++d) {
+    at_build_[d].resize(n);
+    u_build_[d].resize(n);
+  }
   keys_.resize(n);
   const double h = cell_;
 #pragma omp parallel for schedule(static)
@@ -75,6 +78,7 @@ void ShortRange::rebuild(const Model& m) {
     const std::uint32_t g = sites_[k];
     std::int64_t c[3];
     for (int d = 0; d < 3; ++d) {
+      u_build_[d][k] = u[d][g];
       at_build_[d][k] = ref_[d][k] + u[d][g];
       c[d] = cellCoord(at_build_[d][k], h);
     }
@@ -139,6 +143,10 @@ void ShortRange::rebuild(const Model& m) {
         std::swap(dist_[b - 1], dist_[b]);
       }
   }
+  // The particles with a non-empty list: the force loop visits only these (none in intact ice).
+  active_.clear();
+  for (std::size_t k = 0; k < n; ++k)
+    if (start_[k + 1] > start_[k]) active_.push_back(static_cast<std::uint32_t>(k));
   built_ = true;
   ++rebuilds_;
 }
@@ -152,12 +160,13 @@ void ShortRange::apply(const Model& m, std::array<std::vector<double>, 3>& f) {
   const double *rx = ref_[0].data(), *ry = ref_[1].data(), *rz = ref_[2].data();
   bool rebuild_now = !built_;
   if (!rebuild_now) {
-    const double *bx = at_build_[0].data(), *by = at_build_[1].data(), *bz = at_build_[2].data();
+    // Displacement since the build (the reference positions cancel).
+    const double *bx = u_build_[0].data(), *by = u_build_[1].data(), *bz = u_build_[2].data();
     double moved = 0;
 #pragma omp parallel for schedule(static) reduction(max : moved)
     for (std::size_t k = 0; k < n; ++k) {
       const std::uint32_t g = s[k];
-      const double a = rx[k] + ux[g] - bx[k], b = ry[k] + uy[g] - by[k], c = rz[k] + uz[g] - bz[k];
+      const double a = ux[g] - bx[k], b = uy[g] - by[k], c = uz[g] - bz[k];
       moved = std::max(moved, a * a + b * b + c * c);
     }
     // Not (moved <= ...): a NaN displacement rebuilds too (the module's guards report it).
@@ -172,9 +181,11 @@ void ShortRange::apply(const Model& m, std::array<std::vector<double>, 3>& f) {
   const double* dd = dist_.data();
   std::int64_t pairs = 0, most = 0;
   double fmax = 0;
-#pragma omp parallel for schedule(dynamic, 512) reduction(+ : pairs) reduction(max : fmax, most)
-  for (std::size_t k = 0; k < n; ++k) {
-    if (st[k] == st[k + 1]) continue;
+  const std::uint32_t* act = active_.data();
+  const std::size_t na = active_.size();
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs) reduction(max : fmax, most)
+  for (std::size_t q = 0; q < na; ++q) {
+    const std::uint32_t k = act[q];
     const std::uint32_t g = s[k];
     const double xi = rx[k] + ux[g], yi = ry[k] + uy[g], zi = rz[k] + uz[g];
     double fx = 0, fy = 0, fz = 0;

@@ -69,6 +69,8 @@ class ShortRange {
   std::vector<std::uint32_t> sites_;              // lattice site of each particle
   std::array<std::vector<double>, 3> ref_;        // reference positions
   std::array<std::vector<double>, 3> at_build_;   // current positions when the list was built
+  std::array<std::vector<double>, 3> u_build_;    // displacements then (the rebuild test)
+  std::vector<std::uint32_t> active_;             // particles with a non-empty list
   std::vector<std::uint32_t> start_;              // CSR rows over particles
   std::vector<std::uint32_t> nbr_;                // neighbour particle (local index)
   std::vector<double> dist_;                      // d_ij of the entry
