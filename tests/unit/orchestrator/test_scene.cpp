@@ -27,6 +27,21 @@ int lineOf(const std::string& text, const std::string& needle) {
 
 }  // namespace
 
+TEST_CASE("every shipped scene in configs/ passes floe check (setup, stable dt, mappings)", "[scene][configs]") {
+  // The ready-to-run scenes are a contract: each must configure, set up, pass its time-step
+  // check and build its mappings with the modules as they are now.
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(source("configs"))) {
+    if (e.path().extension() != ".yaml") continue;
+    ++n;
+    Result r = sh(bin("floe") + " check " + e.path().string());
+    INFO(e.path().filename().string() << ": " << r.output);
+    CHECK(r.status == 0);
+    CHECK(r.output.find(": valid (") != std::string::npos);
+  }
+  CHECK(n >= 11);
+}
+
 TEST_CASE("floe check accepts the shipped oscillators scene", "[scene]") {
   Result r = sh(bin("floe") + " check " + source("configs/oscillators.yaml"));
   INFO(r.output);

@@ -162,7 +162,8 @@ TEST_CASE("floe lindqvist: the ship scenes' hull reports Lindqvist, for the PD s
       WARN(std::string(e) + " not built; not run");
       return;
     }
-  for (const char* scene : {"configs/ship_ice_small.yaml", "configs/ship_ice.yaml"}) {
+  for (const char* scene : {"configs/ship_ice_small.yaml", "configs/ship_ice.yaml", "configs/ship_ice_pd.yaml",
+                            "configs/ship_ice_steady.yaml"}) {
     INFO(scene);
     const std::string file = std::string(FLOE_SOURCE_DIR) + "/" + scene;
     const auto r = floe::test::sh(bin + "/floe lindqvist " + file + " 2>&1");
