@@ -9,7 +9,6 @@ Uses Debian's python3-numpy, python3-h5py, python3-matplotlib.
 import argparse
 import os
 import sys
-import xml.etree.ElementTree as ET
 
 import h5py
 import matplotlib
@@ -17,22 +16,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-
-def last_grid_datasets(xdmf_path):
-    """(geometry dataset, {attribute name: dataset}, time) of the last grid in the XDMF file."""
-    root = ET.parse(xdmf_path).getroot()
-    grids = [g for g in root.iter("Grid") if g.find("Geometry") is not None]
-    if not grids:
-        sys.exit(f"{xdmf_path}: no grid with geometry")
-    g = grids[-1]
-    def ref(elem):
-        item = elem.find("DataItem")
-        text = item.text.strip()
-        return text.split(":", 1)[1] if ":" in text else text
-    geometry = ref(g.find("Geometry"))
-    attrs = {a.get("Name"): ref(a) for a in g.findall("Attribute")}
-    t = g.find("Time")
-    return geometry, attrs, float(t.get("Value")) if t is not None else 0.0
+from floe_xdmf import grids  # noqa: E402
 
 
 def main():
@@ -44,7 +28,8 @@ def main():
     a = ap.parse_args()
     xdmf = os.path.join(a.dir, f"{a.name}.xdmf")
     h5 = os.path.join(a.dir, f"{a.name}_fields.h5")
-    geometry, attrs, time = last_grid_datasets(xdmf)
+    time, attrs = grids(xdmf)[-1]
+    geometry = attrs["geometry"]
     if "damage" not in attrs:
         sys.exit(f"{xdmf}: no damage field")
     with h5py.File(h5, "r") as f:

@@ -12,8 +12,6 @@ ice pushed under. Uses Debian's python3-numpy, python3-h5py, python3-matplotlib.
 """
 import argparse
 import os
-import sys
-import xml.etree.ElementTree as ET
 
 import h5py
 import matplotlib
@@ -21,31 +19,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-
-def grids(xdmf_path):
-    """[(time, {'geometry': path, 'topology': path or None, attr name: path})] of the XDMF file."""
-    if not os.path.exists(xdmf_path):
-        sys.exit(f"{xdmf_path}: not found (did the run write field outputs? output.fields)")
-    root = ET.parse(xdmf_path).getroot()
-    out = []
-
-    def ref(elem):
-        item = elem.find("DataItem")
-        text = item.text.strip()
-        return text.split(":", 1)[1] if ":" in text else text
-    for g in root.iter("Grid"):
-        if g.find("Geometry") is None:
-            continue
-        d = {"geometry": ref(g.find("Geometry"))}
-        topo = g.find("Topology")
-        d["topology"] = ref(topo) if topo is not None and topo.find("DataItem") is not None else None
-        for a in g.findall("Attribute"):
-            d[a.get("Name")] = ref(a)
-        t = g.find("Time")
-        out.append((float(t.get("Value")) if t is not None else 0.0, d))
-    if not out:
-        sys.exit(f"{xdmf_path}: no grid with geometry")
-    return out
+from floe_xdmf import grids  # noqa: E402
 
 
 def waterline_segments(points, cells, z0):
