@@ -40,12 +40,10 @@ void ShipIce::setup(const Model& m) {
     throw std::runtime_error("pd: water and contact need dimension 3");
   sites_.clear();
   for (int d = 0; d < 3; ++d) ref_[d].clear();
-  std::vector<std::uint8_t> emb(m.siteCount(), 0);
-  for (std::uint32_t g : m.embeddedSites()) emb[g] = 1;
   lo_ = {kInf, kInf, kInf};
   hi_ = {-kInf, -kInf, -kInf};
   for (std::uint32_t g : m.particleSites()) {
-    if (emb[g]) continue;
+    if (m.embedded(g)) continue;
     sites_.push_back(g);
     const auto x = m.position(g);
     for (int d = 0; d < 3; ++d) {

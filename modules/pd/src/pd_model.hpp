@@ -133,6 +133,8 @@ class Model {
   // Sites of the particles in spatial order (x fastest).
   const std::vector<std::uint32_t>& particleSites() const { return particle_sites_; }
   const std::vector<std::uint32_t>& embeddedSites() const { return embedded_sites_; }
+  // Site g holds an embedded (coupling) point: moved by the coupled module, not integrated.
+  bool embedded(std::size_t g) const { return embedded_[g] != 0; }
 
   // ---- time stepping
   double stableTimeStep() const;  // eq. 14, minimum over particles

@@ -269,12 +269,9 @@ void PdModule::configure(const floe::Params& params) {
   threads_ = static_cast<int>(params.integer("threads", 0, 0, 1024));
   if (params.has("water")) ship_.water = parseWater(params.child("water"));
   if (params.has("contact")) ship_.contact = parseContact(params.child("contact"));
-  if (params.has("short_range")) {
-    if (cfg_.dimension != 3) params.fail("short_range", "needs dimension 3");
-    short_range_.options = parseShortRange(params.child("short_range"));
-  }
-  if ((ship_.water.on || ship_.contact.configured) && cfg_.dimension != 3)
-    params.fail(ship_.water.on ? "water" : "contact", "needs dimension 3");
+  if (params.has("short_range")) short_range_.options = parseShortRange(params.child("short_range"));
+  if ((ship_.water.on || ship_.contact.configured || short_range_.options.on) && cfg_.dimension != 3)
+    params.fail(ship_.water.on ? "water" : ship_.contact.configured ? "contact" : "short_range", "needs dimension 3");
   if (params.has("guard")) {
     const auto g = params.child("guard");
     guard_.energy_growth = g.number("energy_growth", guard_.energy_growth, floe::Range{1.0, kInf, true, false});
@@ -347,13 +344,11 @@ void PdModule::initialize(double dt) {
   }
   // Residual: free components of the real (not embedded) particles; load norm ||b V||.
   const auto& sites = model_.particleSites();
-  std::vector<std::uint8_t> emb(model_.siteCount(), 0);
-  for (std::uint32_t g : model_.embeddedSites()) emb[g] = 1;
   const double tol = 1e-6 * cfg_.dx, V = model_.particleVolume();
   resid_mask_.assign(sites.size(), 0);
   double ln = 0;
   for (std::size_t p = 0; p < sites.size(); ++p) {
-    if (emb[sites[p]]) continue;
+    if (model_.embedded(sites[p])) continue;
     const auto x = model_.position(sites[p]);
     unsigned m = (1u << cfg_.dimension) - 1;
     for (const auto& b : cfg_.boundary)
@@ -373,7 +368,7 @@ void PdModule::initialize(double dt) {
     inner.lo[0] -= cfg_.dx;
     inner.hi[0] -= cfg_.dx;
     for (std::size_t p = 0; p < sites.size(); ++p) {
-      if (emb[sites[p]]) continue;
+      if (model_.embedded(sites[p])) continue;
       const auto x = model_.position(sites[p]);
       if (probe_.box.contains(x, tol)) probe_sites_.push_back(sites[p]);
       if (inner.contains(x, tol)) probe_inner_.push_back(sites[p]);

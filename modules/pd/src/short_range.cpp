@@ -46,12 +46,10 @@ void ShortRange::setup(const Model& m) {
   c_ = m.micromodulus();
   skin_ = options.skin_factor * dx_;
   cell_ = options.distance_factor * dx_ + skin_;
-  std::vector<std::uint8_t> emb(m.siteCount(), 0);
-  for (std::uint32_t g : m.embeddedSites()) emb[g] = 1;
   sites_.clear();
   for (int d = 0; d < 3; ++d) ref_[d].clear();
   for (std::uint32_t g : m.particleSites()) {
-    if (emb[g]) continue;  // embedded points move with the FEM
+    if (m.embedded(g)) continue;  // embedded points move with the FEM
     sites_.push_back(g);
     const auto x = m.position(g);
     for (int d = 0; d < 3; ++d) ref_[d].push_back(x[d]);
@@ -67,10 +65,7 @@ double ShortRange::stiffnessSum(const Model& m) const {
 void ShortRange::rebuild(const Model& m) {
   const auto& u = m.displacement();
   const std::size_t n = sites_.size();
-  for (int d = 0; d < 3; ++d) {
-    at_build_[d].resize(n);
-    u_build_[d].resize(n);
-  }
+  for (int d = 0; d < 3; ++d) u_build_[d].resize(n);
   keys_.resize(n);
   const double h = cell_;
 #pragma omp parallel for schedule(static)
@@ -79,8 +74,7 @@ void ShortRange::rebuild(const Model& m) {
     std::int64_t c[3];
     for (int d = 0; d < 3; ++d) {
       u_build_[d][k] = u[d][g];
-      at_build_[d][k] = ref_[d][k] + u[d][g];
-      c[d] = cellCoord(at_build_[d][k], h);
+      c[d] = cellCoord(ref_[d][k] + u[d][g], h);
     }
     keys_[k] = cellKey(c[0], c[1], c[2]);
   }
@@ -93,7 +87,7 @@ void ShortRange::rebuild(const Model& m) {
   for (std::size_t i = 0; i < n; ++i) sorted[i] = keys_[order_[i]];
 
   const double fr = options.reference_fraction, dmax = options.distance_factor * dx_, skin = skin_;
-  const double *bx = at_build_[0].data(), *by = at_build_[1].data(), *bz = at_build_[2].data();
+  const double *bx = u_build_[0].data(), *by = u_build_[1].data(), *bz = u_build_[2].data();
   const double *rx = ref_[0].data(), *ry = ref_[1].data(), *rz = ref_[2].data();
   // Visits the listed neighbours of particle k (27 cells): emit(j, d_ij).
   auto scan = [&](std::size_t k, auto&& emit) {
@@ -109,8 +103,8 @@ void ShortRange::rebuild(const Model& m) {
           for (auto it = lo; it != sorted.end() && *it == q; ++it) {
             const std::uint32_t j = order_[static_cast<std::size_t>(it - sorted.begin())];
             if (j == k) continue;
-            const double ex = bx[k] - bx[j], ey = by[k] - by[j], ez = bz[k] - bz[j];
             const double xx = rx[k] - rx[j], xy = ry[k] - ry[j], xz = rz[k] - rz[j];
+            const double ex = xx + (bx[k] - bx[j]), ey = xy + (by[k] - by[j]), ez = xz + (bz[k] - bz[j]);
             const double dij = std::min(fr * std::sqrt(xx * xx + xy * xy + xz * xz), dmax);
             const double lim = dij + skin;
             if (ex * ex + ey * ey + ez * ez < lim * lim) emit(j, dij);
@@ -148,7 +142,6 @@ void ShortRange::rebuild(const Model& m) {
   for (std::size_t k = 0; k < n; ++k)
     if (start_[k + 1] > start_[k]) active_.push_back(static_cast<std::uint32_t>(k));
   built_ = true;
-  ++rebuilds_;
 }
 
 void ShortRange::apply(const Model& m, std::array<std::vector<double>, 3>& f) {

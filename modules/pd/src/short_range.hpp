@@ -58,7 +58,6 @@ class ShortRange {
   std::int64_t pairs() const { return pairs_; }  // pairs in contact in the last step (each once)
   std::int64_t maxContacts() const { return max_contacts_; }  // most contacts of one particle so far
   std::size_t listedPairs() const { return nbr_.size() / 2; }
-  std::int64_t rebuilds() const { return rebuilds_; }
   // Restart: the diagnostics; the list is rebuilt at the next step.
   void saveState(floe::CheckpointWriter& w) const;
   void restoreState(const floe::CheckpointReader& r);
@@ -68,8 +67,7 @@ class ShortRange {
 
   std::vector<std::uint32_t> sites_;              // lattice site of each particle
   std::array<std::vector<double>, 3> ref_;        // reference positions
-  std::array<std::vector<double>, 3> at_build_;   // current positions when the list was built
-  std::array<std::vector<double>, 3> u_build_;    // displacements then (the rebuild test)
+  std::array<std::vector<double>, 3> u_build_;    // displacements when the list was built
   std::vector<std::uint32_t> active_;             // particles with a non-empty list
   std::vector<std::uint32_t> start_;              // CSR rows over particles
   std::vector<std::uint32_t> nbr_;                // neighbour particle (local index)
@@ -78,7 +76,7 @@ class ShortRange {
   std::vector<std::uint32_t> order_;              // build scratch: particles by cell key
   double dx_ = 0, delta_ = 1, V_ = 0, c_ = 0, skin_ = 0, cell_ = 1;
   bool built_ = false;
-  std::int64_t pairs_ = 0, max_pairs_ = 0, rebuilds_ = 0, max_contacts_ = 0;
+  std::int64_t pairs_ = 0, max_pairs_ = 0, max_contacts_ = 0;
   double max_force_ = 0;  // largest pair force [N]
 };
 
