@@ -71,6 +71,7 @@ struct Config {
   double density = 0;            // rho [kg/m^3]
   double critical_stretch = kInf;     // s0 (eq. 4); inf: no failure
   double compressive_factor = kInf;   // |s_c| = k s0; inf: no compressive failure
+  double flexural_strength = 0;       // > 0: s0 from the sheet's flexural strength [Pa] (PdModule::setup)
   bool surface_correction = true;     // Madenci & Oterkus energy method
   // Stiffness factor of the bonds between a real and an embedded particle (PD-FEM coupling):
   // 1 = full bonds (the paper); 0.5 = only the real particle's half of the bond energy, since
@@ -97,6 +98,19 @@ double micromodulus(const Config& cfg);
 double criticalStretchFromG0(int dimension, double G0, double E, double delta);
 // From the fracture toughness K_IC: G0 = K_IC^2/E (eq. 17), then eq. 15 (3D: eq. 18).
 double criticalStretchFromKIC(int dimension, double KIC, double E, double delta);
+
+// The lattice sheet in pure cylindrical bending (a 3D model whose particles form a sheet of
+// uniform thickness, e.g. level ice): Model::sheetBending, docs/pd.md "A thin sheet in bending".
+struct SheetBending {
+  double thickness = 0;          // h = layers x dx [m]
+  int layers = 0;
+  double stiffness = 0;          // D_pd [N m]: energy per area of the imposed curvature = 1/2 D_pd kappa^2
+  double plate_stiffness = 0;    // D = E h^3 / (12 (1 - nu^2)) [N m]
+  double stretch_per_curvature = 0;  // largest bond stretch / kappa [m]: the outermost layer's bonds
+  // Bending moment per width at which the first bond reaches s0, as a fibre stress
+  // 6 M_f / h^2 [Pa] (the flexural strength's definition in a beam test); inf without failure.
+  double flexural_strength = kInf;
+};
 
 struct StepSums {
   double kinetic = 0, strain = 0;
@@ -204,6 +218,12 @@ class Model {
   // Total force [N] of the bonds crossing the plane x_axis = coordinate (on the low side).
   double sectionForce(int axis, double coordinate) const;
   const std::array<std::vector<double>, 3>& correction() const { return gcorr_; }
+  // The sheet's bending stiffness and flexural strength, from a pure cylindrical bending field
+  // imposed on the bonds of one interior particle column (the model is not changed). Throws
+  // where the model is not a 3D sheet or has no column a horizon away from every in-plane edge.
+  SheetBending sheetBending() const;
+  // s0 (and the compressive limit k s0) after build: `flexural_strength` (pd_module.cpp).
+  void setCriticalStretch(double s0);
   // Computes f at the current u without integrating (for tests / diagnostics).
   void computeForces(bool energy);
 

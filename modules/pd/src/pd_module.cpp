@@ -167,8 +167,16 @@ Config parseConfig(const floe::Params& p) {
     m.fail("poissons_ratio", std::string("bond-based PMB fixes nu = ") + (dim == 3 ? "1/4 in 3D" : "1/3 in 2D plane stress"));
   c.density = m.number("density", floe::Range::positive());
   const double delta = c.horizon_factor * c.dx;
-  const int given = int(m.has("critical_stretch")) + int(m.has("fracture_energy")) + int(m.has("fracture_toughness"));
-  if (given > 1) m.fail("critical_stretch", "give one of critical_stretch, fracture_energy, fracture_toughness");
+  const int given = int(m.has("critical_stretch")) + int(m.has("fracture_energy")) + int(m.has("fracture_toughness")) +
+                    int(m.has("flexural_strength"));
+  if (given > 1)
+    m.fail("critical_stretch", "give one of critical_stretch, fracture_energy, fracture_toughness, flexural_strength");
+  // s0 such that the lattice sheet's first bond fails at the bending moment sigma_f h^2 / 6
+  // (the flexural strength as a beam test defines it); set after the build (PdModule::setup).
+  if (m.has("flexural_strength")) {
+    if (dim != 3) m.fail("flexural_strength", "needs dimension 3 (a sheet in bending)");
+    c.flexural_strength = m.number("flexural_strength", floe::Range::positive());
+  }
   if (m.has("critical_stretch")) c.critical_stretch = m.number("critical_stretch", floe::Range::positive());
   if (m.has("fracture_energy"))
     c.critical_stretch = criticalStretchFromG0(dim, m.number("fracture_energy", floe::Range::positive()), c.youngs_modulus, delta);
@@ -245,6 +253,10 @@ floe::Description PdModule::describe() const {
   d.meshes.push_back(hull);
   d.results = {"crack_tip_left_m", "crack_tip_right_m", "crack_length_m", "broken_bonds", "max_damage", "particles", "tip_deflection_m",
                "floe_count", "floe_median_length_m", "breaking_length_m",
+               "critical_stretch", "sheet_bending_stiffness_ratio", "sheet_flexural_strength_Pa",
+               "water_level_m", "contact_max_candidates", "contact_max_pair_force_N", "contact_particles_total",
+               "short_range_max_pairs", "short_range_max_pair_force_N", "short_range_max_contacts_per_particle",
+               "water_flow_max_iterations", "water_flow_max_pressure_Pa", "water_flow_grid_cells",
                "force_wall_s", "update_wall_s", "short_range_wall_s", "contact_wall_s", "water_flow_wall_s", "guard_wall_s"};
   return d;
 }
@@ -298,11 +310,35 @@ void PdModule::configure(const floe::Params& params) {
 void PdModule::setup() {
   if (threads_ > 0) omp_set_num_threads(threads_);
   model_.build(cfg_);
+  setupSheetBending();
   ship_.setup(model_);
   short_range_.setup(model_);
   floes_.setup(model_, cfg_);
   flow_.setup(model_, ship_.water);
   if (ship_.water.on || ship_.contact.configured || short_range_.options.on) setExternalForces();
+}
+
+// The sheet's bending stiffness and flexural strength (summary keys), and s0 from
+// `material.flexural_strength`: s0 = sigma_f h^2 s_hat / (6 D_pd), s_hat the largest bond stretch
+// per unit curvature (docs/pd.md, "A thin sheet in bending").
+void PdModule::setupSheetBending() {
+  if (cfg_.dimension != 3) return;
+  try {
+    sheet_ = model_.sheetBending();
+  } catch (const std::exception& e) {
+    if (cfg_.flexural_strength > 0)
+      throw std::runtime_error(std::string("pd: material.flexural_strength: ") + e.what());
+    return;
+  }
+  have_sheet_ = true;
+  if (cfg_.flexural_strength > 0) {
+    const double h = sheet_.thickness;
+    model_.setCriticalStretch(cfg_.flexural_strength * h * h * sheet_.stretch_per_curvature / (6.0 * sheet_.stiffness));
+    sheet_ = model_.sheetBending();
+    std::fprintf(stderr, "pd: critical stretch %.6g from the flexural strength %.6g Pa (sheet: %d layers, D_pd/D = %.4f)\n",
+                 model_.config().critical_stretch, cfg_.flexural_strength, sheet_.layers,
+                 sheet_.stiffness / sheet_.plate_stiffness);
+  }
 }
 
 void PdModule::setExternalForces() {
@@ -630,6 +666,11 @@ std::map<std::string, double> PdModule::summary() const {
           {"broken_bonds", static_cast<double>(model_.brokenBonds())},
           {"max_damage", maxd},
           {"particles", static_cast<double>(model_.particleCount())}});
+  if (have_sheet_) {  // the lattice sheet in bending (docs/pd.md)
+    r["sheet_bending_stiffness_ratio"] = sheet_.stiffness / sheet_.plate_stiffness;
+    if (std::isfinite(sheet_.flexural_strength)) r["sheet_flexural_strength_Pa"] = sheet_.flexural_strength;
+  }
+  if (std::isfinite(model_.config().critical_stretch)) r["critical_stretch"] = model_.config().critical_stretch;
   // Where the time went (this process, wall seconds; docs/performance.md).
   const auto& pt = model_.phaseTimes();
   r.insert({{"force_wall_s", pt.force_s},

@@ -73,6 +73,8 @@ class PdModule : public floe::Module {
  private:
   Config cfg_;
   CrackTipOptions tips_;
+  SheetBending sheet_;      // the lattice sheet in bending (3D sheets), setupSheetBending
+  bool have_sheet_ = false;
   ProbeOptions probe_;
   std::vector<std::uint32_t> probe_sites_, probe_inner_;  // sites in the box, and one dx inward
   std::vector<std::uint8_t> resid_mask_;                  // per particle: free components
@@ -83,6 +85,7 @@ class PdModule : public floe::Module {
   double stable_dt_ = 0;
   void checkGuards(const floe::StepInfo& step);
   void setExternalForces();  // Model::external_forces: short-range, then water and hull contact
+  void setupSheetBending();
   Model model_;
   ShipIce ship_;  // water (gravity, buoyancy) and hull contact: contact.hpp
   ShortRange short_range_;  // particle-particle contact of broken ice: short_range.hpp
