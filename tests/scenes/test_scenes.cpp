@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -70,6 +71,36 @@ void checkKey(const std::string& sidecar, const std::string& summary, const std:
   if (spec["max"]) CHECK(v <= spec["max"].as<double>());
 }
 
+// The result names a module executable declares (`--describe`: Description::results).
+std::set<std::string> declaredResults(const std::string& exec) {
+  const Result r = sh(bin(exec) + " --describe 2>/dev/null");
+  INFO(exec << " --describe:\n" << r.output);
+  REQUIRE(r.status == 0);
+  const YAML::Node d = YAML::Load(r.output);
+  REQUIRE(d["results"]);
+  std::set<std::string> names;
+  for (const auto& n : d["results"]) names.insert(n.as<std::string>());
+  return names;
+}
+
+// The summary.json members the orchestrator writes itself (orchestrator/src: the run's summary),
+// beside the modules' results.
+const std::set<std::string> kOrchestratorKeys = {"scene", "steps", "dt", "simulated_s", "wall_s", "stable_dt", "stopped_by"};
+
+// Declared results that no shipped scene's short run produces, each with where it is tested.
+const std::set<std::string> kNotInAnyScene = {
+    // water.flow is in no shipped scene: tests/unit/pd/test_pd_water.cpp runs it and reads them
+    "water_flow_max_iterations", "water_flow_max_pressure_Pa", "water_flow_grid_cells",
+};
+
+// The top-level member names of a summary.json (flat object; nested values are skipped).
+std::set<std::string> summaryKeys(const std::string& summary) {
+  const YAML::Node s = YAML::Load(summary);
+  std::set<std::string> keys;
+  for (const auto& kv : s) keys.insert(kv.first.as<std::string>());
+  return keys;
+}
+
 }  // namespace
 
 TEST_CASE("every configs/*.yaml has a sidecar tests/scenes/<name>.yaml, and every sidecar a scene",
@@ -93,10 +124,18 @@ TEST_CASE("every scene's short run produces its summary keys, within tolerance o
     REQUIRE(fs::exists(bin(e)));
   }
   const std::string dir = tempDir("scenes");
+  // Catch runs this case once per scene section: what the sections found is kept across the
+  // runs (static), and the last one checks that every declared result was produced.
+  static std::map<std::string, std::set<std::string>> declared;  // exec -> Description::results
+  static std::set<std::string> produced;
+  static std::set<std::string> done;
+  std::size_t scenes = 0;
   for (const std::string& name : sceneNames()) {
     const std::string sidecar = source("tests/scenes/" + name + ".yaml");
     if (!fs::exists(sidecar)) continue;  // the case above fails for it
+    ++scenes;
     DYNAMIC_SECTION(name) {
+      done.insert(name);
       const YAML::Node y = YAML::LoadFile(sidecar);
       INFO(sidecar);
       for (const auto& kv : y) {
@@ -118,6 +157,38 @@ TEST_CASE("every scene's short run produces its summary keys, within tolerance o
       const std::string summary = readFile(dir + "/" + name + "/summary.json");
       INFO(summary);
       for (const auto& kv : y["keys"]) checkKey(sidecar, summary, kv.first.as<std::string>(), kv.second);
+      // Every summary member is the orchestrator's or a result one of the scene's modules declares
+      // (Description::results, issue 14: the declared names must be the names returned).
+      // A name two modules report is prefixed "<module>." (coupler.cpp); an exchange's `report:`
+      // names the total it received.
+      std::set<std::string> allowed = kOrchestratorKeys;
+      std::map<std::string, std::set<std::string>> by_module;
+      const YAML::Node scene = YAML::LoadFile(source("configs/" + name + ".yaml"));
+      for (const auto& m : scene["modules"]) {
+        const std::string exec = m.second["exec"].as<std::string>();
+        if (!declared.count(exec)) declared[exec] = declaredResults(exec);
+        allowed.insert(declared[exec].begin(), declared[exec].end());
+        by_module[m.first.as<std::string>()] = declared[exec];
+      }
+      for (const auto& ex : scene["exchanges"])
+        if (ex["report"]) allowed.insert(ex["report"]["name"].as<std::string>());
+      for (const auto& k : summaryKeys(summary)) {
+        std::string key = k;
+        const auto dot = k.find('.');
+        if (!allowed.count(k) && dot != std::string::npos && by_module.count(k.substr(0, dot)) &&
+            by_module[k.substr(0, dot)].count(k.substr(dot + 1)))
+          key = k.substr(dot + 1);
+        INFO("summary.json member '" << k << "' is declared by none of the scene's modules (describe(): d.results)");
+        CHECK((allowed.count(key) == 1 || key != k));
+        produced.insert(key);
+      }
     }
   }
+  // And every declared result is produced by some scene (or is listed above with its test).
+  if (done.size() < scenes) return;
+  for (const auto& [exec, names] : declared)
+    for (const auto& k : names) {
+      INFO(exec << " declares '" << k << "', which no scene's short run writes to summary.json");
+      CHECK((produced.count(k) == 1 || kNotInAnyScene.count(k) == 1));
+    }
 }
