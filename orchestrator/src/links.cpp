@@ -1,0 +1,217 @@
+#include "links.hpp"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+#include <thread>
+
+#include "coupler.hpp"
+
+namespace floe::orch {
+
+using wire::Header;
+using wire::Type;
+
+// ---------------------------------------------------------------- messaging
+void Links::send(Link& l, Header& h, std::span<OutBlock> blocks) {
+  try {
+    sendMessage(router_, h, blocks, &l.spec.name, &l.scratch);
+  } catch (const zmq::error_t& e) {
+    if (e.num() != EHOSTUNREACH || torn_down_) throw;
+    // The module's connection is gone: say how the module ended, if it did.
+    for (int i = 0; i < 100; ++i) {
+      std::string st = l.child.poll();
+      if (!st.empty()) moduleFailed(l, st);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    moduleFailed(l, "disconnected");
+  }
+}
+
+void Links::ask(Link& l, Type t, Header h, std::span<OutBlock> blocks) {
+  h.type = static_cast<std::uint16_t>(t);
+  send(l, h, blocks);
+  l.asked = Clock::now();
+  l.expect = wire::replyOf(t);
+}
+
+Link* Links::byName(const std::string& name) {
+  for (auto& l : links_)
+    if (l->spec.name == name) return l.get();
+  return nullptr;
+}
+
+std::vector<Link*> Links::all() {
+  std::vector<Link*> v;
+  for (auto& l : links_) v.push_back(l.get());
+  return v;
+}
+
+void Links::moduleFailed(Link& l, const std::string& what) { throw RunError(l.label() + " " + what + pos_.when()); }
+
+void Links::checkInterrupt() {
+  int sig = g_interrupt_signal.load();
+  if (sig) {
+    const char* name = sigabbrev_np(sig);
+    throw RunError(std::string("interrupted by SIG") + (name ? name : "?") + pos_.when() + "; modules stopped");
+  }
+}
+
+void Links::moduleError(Link& l, const Header& h) {
+  if (!h.name.empty()) throw RunError(file_.error(h.name, h.text) + " (reported by " + l.label() + ")");
+  throw RunError(l.label() + " failed" + pos_.when() + ": " + h.text);
+}
+
+// ---------------------------------------------------------------- start-up
+void Links::launch(const std::string& only) {
+  router_.set(zmq::sockopt::linger, 0);
+  router_.set(zmq::sockopt::router_mandatory, 1);
+  router_.set(zmq::sockopt::sndhwm, 0);
+  router_.set(zmq::sockopt::rcvhwm, 0);
+  char tmpl[] = "/tmp/floe-XXXXXX";
+  if (!mkdtemp(tmpl)) throw RunError("cannot create a temporary directory for the module sockets");
+  ipc_dir_ = tmpl;
+  std::string endpoint = "ipc://" + ipc_dir_ + "/orchestrator";
+  router_.bind(endpoint);
+  std::set<std::string> bound;
+  for (const ModuleSpec& m : scene_.modules) {
+    if (!only.empty() && m.name != only) continue;
+    auto l = std::make_unique<Link>();
+    l->spec = m;
+    if (!m.connect.empty()) {
+      if (!bound.count(m.connect)) {
+        try {
+          router_.bind(m.connect);
+        } catch (const zmq::error_t& e) {
+          throw RunError(file_.error(m.path + ".connect", "cannot listen on " + m.connect + ": " + e.what()));
+        }
+        bound.insert(m.connect);
+      }
+      std::fprintf(stderr, "floe: waiting for module '%s': start it with  %s --connect %s --name %s\n",
+                   m.name.c_str(), m.exec.c_str(), m.connect.c_str(), m.name.c_str());
+    } else {
+      std::string searched;
+      l->exe = findExecutable(m.exec, &searched);
+      if (l->exe.empty())
+        throw RunError(file_.error(m.path + ".exec", "executable '" + m.exec + "' not found (looked in " +
+                                                         searched + ")"));
+      l->child.start(l->exe, {"--connect", endpoint, "--name", m.name, "--scene", scene_.name, "--supervised"});
+    }
+    links_.push_back(std::move(l));
+  }
+}
+
+void Links::answerHello(Link& l, const InMessage& msg) {
+  auto nl = msg.header.text.find('\n');
+  std::string for_scene = nl == std::string::npos ? "" : msg.header.text.substr(nl + 1);
+  if (!for_scene.empty() && for_scene != scene_.name) {
+    Header refuse;
+    refuse.type = static_cast<std::uint16_t>(Type::Error);
+    refuse.text = "refused: started for scene '" + for_scene + "', this run is '" + scene_.name + "'";
+    send(l, refuse, {});
+    throw RunError(l.label() + " was refused at HELLO: it was started for scene '" + for_scene +
+                   "', this run is scene '" + scene_.name + "'");
+  }
+  l.connected = true;
+  Header h;
+  h.type = wire::replyOf(Type::Hello);
+  h.text = scene_.name;
+  send(l, h, {});
+}
+
+void Links::handshake() {
+  std::set<std::string> waiting;
+  for (auto& l : links_) waiting.insert(l->spec.name);
+  auto start = Clock::now();
+  while (!waiting.empty()) {
+    std::optional<InMessage> msg;
+    try {
+      msg = receiveMessage(router_, true, 50);
+    } catch (const PeerWireError& e) {
+      Link* l = byName(e.peer());
+      throw RunError((l ? l->label() : "a module calling itself '" + e.peer() + "'") +
+                     " was refused at HELLO: " + e.what());
+    }
+    if (msg) {
+      Link* l = byName(msg->peer);
+      if (!l || !waiting.count(msg->peer)) {
+        std::fprintf(stderr, "floe: ignoring a connection from unknown module '%s'\n", msg->peer.c_str());
+        continue;
+      }
+      if (msg->header.type == static_cast<std::uint16_t>(Type::Error)) moduleError(*l, msg->header);
+      if (msg->header.type != static_cast<std::uint16_t>(Type::Hello))
+        throw RunError(l->label() + " did not start with HELLO");
+      answerHello(*l, *msg);
+      waiting.erase(msg->peer);
+      continue;
+    }
+    checkInterrupt();
+    for (auto& l : links_) {
+      if (!waiting.count(l->spec.name)) continue;
+      std::string st = l->child.poll();
+      if (!st.empty()) moduleFailed(*l, st + " before it connected");
+      double waited = std::chrono::duration<double>(Clock::now() - start).count();
+      double limit = l->spec.connect.empty() ? 30.0 : scene_.setup_timeout_s;
+      if (waited > limit) moduleFailed(*l, "did not connect within " + fmtTime(limit) + " s");
+    }
+  }
+}
+
+void Links::describe() {
+  for (auto& l : links_) ask(*l, Type::Describe);
+  await(all(), scene_.timeout_s, [](Link& l, InMessage&& m) { l.desc = descriptionFromYaml(m.header.text); });
+}
+
+void Links::configure() {
+  for (auto& l : links_) {
+    Header h;
+    h.name = l->spec.path;
+    h.text = l->spec.section;
+    ask(*l, Type::Configure, h);
+  }
+  await(all(), scene_.timeout_s, [](Link&, InMessage&&) {});
+}
+
+void Links::setup() {
+  for (auto& l : links_) ask(*l, Type::Setup);
+  await(all(), scene_.setup_timeout_s, [](Link& l, InMessage&& m) {
+    l.stable_dt = m.header.dt;
+  });
+}
+
+// ---------------------------------------------------------------- teardown
+void Links::stop(const std::string& why) {
+  torn_down_ = true;
+  for (auto& l : links_) {
+    if (l->connected && l->child.poll().empty()) {
+      try {
+        Header h;
+        h.type = static_cast<std::uint16_t>(Type::Error);
+        h.text = why;
+        send(*l, h, {});
+      } catch (...) {
+      }
+    }
+  }
+  for (auto& l : links_) l->child.waitExit(l->connected ? 1.0 : 0.0);
+}
+
+void Links::release(double wait_s) {
+  for (auto& l : links_) {
+    l->connected = false;
+    l->child.waitExit(wait_s);
+  }
+}
+
+void Links::removeSocketDir() {
+  if (!ipc_dir_.empty()) {
+    std::error_code ec;
+    std::filesystem::remove_all(ipc_dir_, ec);
+  }
+}
+
+}  // namespace floe::orch

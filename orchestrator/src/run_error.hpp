@@ -1,0 +1,34 @@
+// The orchestrator's run (coupler.cpp and its parts): errors already phrased for the user,
+// the time format they use, and where in the run they happen.
+#pragma once
+
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+namespace floe::orch {
+
+// An error already phrased for the user (names the module, the step and the time).
+class RunError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+inline std::string fmtTime(double t) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", t);
+  return b;
+}
+
+// Where the run is: the step under way (-1 before the time loop) and the time step.
+struct RunPosition {
+  long long step = -1;
+  double dt = 0;
+  // " at step N (t = T s)", or "" before the time loop.
+  std::string when() const {
+    if (step < 0) return "";
+    return " at step " + std::to_string(step) + " (t = " + fmtTime(step * dt) + " s)";
+  }
+};
+
+}  // namespace floe::orch
