@@ -80,7 +80,6 @@ class Links {
   void setup();      // SETUP: each module's stable time step
 
   // ---------------------------------------------------------------- messaging
-  void send(Link& l, wire::Header& h, std::span<OutBlock> blocks);
   // Sends a request of type `t`; await() then expects its reply.
   void ask(Link& l, wire::Type t, wire::Header h = {}, std::span<OutBlock> blocks = {});
   // Receives the replies of every link in `pending` (each asked with ask()), storing each
@@ -111,6 +110,7 @@ class Links {
   void removeSocketDir();
 
  private:
+  void send(Link& l, wire::Header& h, std::span<OutBlock> blocks);
   // After `l` exited: the replies still on the way from the pending modules (a module exits
   // right after its FINALIZE reply) are taken as await() would; true when that of `l` came.
   // An ERROR (it may have said why before it went) is reported.
