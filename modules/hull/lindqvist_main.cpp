@@ -6,12 +6,13 @@
 //                  [--bow-length-m 29.6] [--parallel-midbody-length-m 0]
 // Defaults: Liu, Xue & Lu (2023) Tables 2 and 3 at 3 kn. Also prints Riska et al.'s (1997)
 // resistance (riska_total_N) for the same ship, ice and speed (L_bow, L_par from the options).
+#include <cxxopts.hpp>
+
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <functional>
-#include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "floe/json.hpp"
 #include "lindqvist.hpp"
@@ -21,46 +22,44 @@ int main(int argc, char** argv) {
   using floe::hull::LindqvistInput;
   LindqvistInput in;
   floe::hull::RiskaInput rin;
-  std::map<std::string, std::function<void(double)>> opt = {
-      {"--speed-knots", [&](double v) { in.speed_m_per_s = v * floe::hull::kKnot; }},
-      {"--speed-m-per-s", [&](double v) { in.speed_m_per_s = v; }},
-      {"--ice-thickness-m", [&](double v) { in.ice_thickness_m = v; }},
-      {"--stem-angle-deg", [&](double v) { in.stem_angle_deg = v; }},
-      {"--waterline-angle-deg", [&](double v) { in.waterline_angle_deg = v; }},
-      {"--flare-angle-deg", [&](double v) { in.flare_angle_deg = v; }},
-      {"--bending-strength-Pa", [&](double v) { in.bending_strength_Pa = v; }},
-      {"--youngs-modulus-Pa", [&](double v) { in.youngs_modulus_Pa = v; }},
-      {"--poisson-ratio", [&](double v) { in.poisson_ratio = v; }},
-      {"--length-m", [&](double v) { in.length_m = v; }},
-      {"--breadth-m", [&](double v) { in.breadth_m = v; }},
-      {"--draft-m", [&](double v) { in.draft_m = v; }},
-      {"--friction", [&](double v) { in.friction = v; }},
-      {"--ice-density", [&](double v) { in.ice_density = v; }},
-      {"--water-density", [&](double v) { in.water_density = v; }},
-      {"--gravity", [&](double v) { in.gravity = v; }},
-      {"--bow-length-m", [&](double v) { rin.bow_length_m = v; }},
-      {"--parallel-midbody-length-m", [&](double v) { rin.parallel_midbody_length_m = v; }},
+  // Each option: its name, its help, and where its value goes (unset: the Tables 2-3 default).
+  const std::vector<std::pair<std::string, std::pair<std::string, std::function<void(double)>>>> opt = {
+      {"speed-knots", {"ship speed [kn]", [&](double v) { in.speed_m_per_s = v * floe::hull::kKnot; }}},
+      {"speed-m-per-s", {"ship speed [m/s]", [&](double v) { in.speed_m_per_s = v; }}},
+      {"ice-thickness-m", {"ice thickness h [m]", [&](double v) { in.ice_thickness_m = v; }}},
+      {"stem-angle-deg", {"stem angle phi [deg]", [&](double v) { in.stem_angle_deg = v; }}},
+      {"waterline-angle-deg", {"waterline entrance angle alpha [deg]", [&](double v) { in.waterline_angle_deg = v; }}},
+      {"flare-angle-deg", {"flare angle psi [deg] (default atan(tan phi / sin alpha))", [&](double v) { in.flare_angle_deg = v; }}},
+      {"bending-strength-Pa", {"ice bending strength sigma_b [Pa]", [&](double v) { in.bending_strength_Pa = v; }}},
+      {"youngs-modulus-Pa", {"ice Young's modulus E [Pa]", [&](double v) { in.youngs_modulus_Pa = v; }}},
+      {"poisson-ratio", {"ice Poisson's ratio", [&](double v) { in.poisson_ratio = v; }}},
+      {"length-m", {"waterline length L [m]", [&](double v) { in.length_m = v; }}},
+      {"breadth-m", {"breadth B [m]", [&](double v) { in.breadth_m = v; }}},
+      {"draft-m", {"draft T [m]", [&](double v) { in.draft_m = v; }}},
+      {"friction", {"ice-hull friction mu", [&](double v) { in.friction = v; }}},
+      {"ice-density", {"ice density [kg/m^3]", [&](double v) { in.ice_density = v; }}},
+      {"water-density", {"water density [kg/m^3]", [&](double v) { in.water_density = v; }}},
+      {"gravity", {"gravity [m/s^2]", [&](double v) { in.gravity = v; }}},
+      {"bow-length-m", {"bow length L_bow for Riska [m]", [&](double v) { rin.bow_length_m = v; }}},
+      {"parallel-midbody-length-m", {"parallel midbody length L_par for Riska [m]",
+                                     [&](double v) { rin.parallel_midbody_length_m = v; }}},
   };
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::printf("usage: floe_lindqvist [OPTION VALUE]...\noptions:");
-      for (auto& [k, f] : opt) std::printf(" %s", k.c_str());
-      std::printf("\nprints Lindqvist's (1989) and Riska's (1997) ice resistance as JSON (defaults: Liu et al. 2023, 3 kn, 1 m)\n");
+  cxxopts::Options options("floe_lindqvist", "prints Lindqvist's (1989) and Riska's (1997) ice resistance as JSON "
+                                             "(defaults: Liu et al. 2023, 3 kn, 1 m)");
+  options.add_options()("h,help", "this help");
+  for (const auto& [name, o] : opt) options.add_options()(name, o.first, cxxopts::value<double>(), "VALUE");
+  try {
+    const auto args = options.parse(argc, argv);
+    if (args.count("help")) {
+      std::printf("%s", options.help().c_str());
       return 0;
     }
-    auto it = opt.find(a);
-    if (it == opt.end() || i + 1 >= argc) {
-      std::fprintf(stderr, "floe_lindqvist: %s %s\n", a.c_str(), it == opt.end() ? "is not an option (see --help)" : "needs a value");
-      return 2;
-    }
-    char* end = nullptr;
-    double v = std::strtod(argv[++i], &end);
-    if (end == argv[i] || *end != '\0') {
-      std::fprintf(stderr, "floe_lindqvist: %s: not a number: %s\n", a.c_str(), argv[i]);
-      return 2;
-    }
-    it->second(v);
+    if (!args.unmatched().empty()) throw std::runtime_error(args.unmatched().front() + " is not an option (see --help)");
+    for (const auto& [name, o] : opt)
+      if (args.count(name)) o.second(args[name].as<double>());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "floe_lindqvist: %s\n", e.what());
+    return 2;
   }
   try {
     auto r = floe::hull::lindqvist(in);
