@@ -17,8 +17,14 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 add_compile_options(-Wall -Wextra)
-# No fused multiply-add contraction: results do not depend on how the compiler inlined code.
+# Floating-point contraction, the one policy (issue 14): no fused multiply-add anywhere
+# (-ffp-contract=off: results do not depend on how the compiler inlined code; that alone broke the
+# oscillators' bitwise equality), except in the targets of FLOE_FMA_TARGETS, set after the
+# modules below: the PD kernel library, whose bond loop only vectorises with FMA contraction and
+# errno-free sqrt. Its results stay bitwise independent of the thread count (every particle is
+# summed by the same code in the same order); they depend on the compiler, as every float code does.
 add_compile_options(-ffp-contract=off)
+set(FLOE_FMA_TARGETS floe_pd_core)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O3)
   if(FLOE_NATIVE)
@@ -67,6 +73,10 @@ foreach(dir ${FLOE_MODULES})
   if(EXISTS ${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
+endforeach()
+
+foreach(target IN LISTS FLOE_FMA_TARGETS)
+  target_compile_options(${target} PRIVATE -ffp-contract=fast -fno-math-errno)
 endforeach()
 
 add_subdirectory(bench)
