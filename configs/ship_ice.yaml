@@ -47,11 +47,15 @@ modules:
       youngs_modulus: 6.83e9
       poissons_ratio: 0.25
       density: 894
-      # Bonds fail at the Table 3 bending strength (s0 = sigma_f / E), as in ship_ice_small.yaml;
-      # the paper's eq. 18 is `fracture_toughness: 115.0e3` instead (s0 = 1.82e-5 at this delta:
+      # Bonds fail where the sheet's bending moment reaches sigma_f h^2 / 6 (Table 3's bending
+      # strength as a beam test defines it), as in ship_ice_small.yaml: s0 = 3.67e-4 at these 4
+      # layers (docs/pd.md, "A thin sheet in bending"; s0 = sigma_f / E broke it at 1.18 sigma_f).
+      # The paper's eq. 18 is `fracture_toughness: 115.0e3` instead (s0 = 1.82e-5 at this delta:
       # bonds failing at 0.12 MPa, the ice shatters; docs/ship.md, "The ice load magnitude").
-      critical_stretch: 4.334e-4     # 2.96e6 / 6.83e9
-      compressive_factor: 4
+      flexural_strength: 2.96e6      # sigma_f [Pa] (Table 3)
+      # The compressive limit as a stress, |s_c| = sigma_c / E: 4 sigma_f = 11.84 MPa, what these
+      # scenes had as 4 s0 with s0 = sigma_f / E (the calibrated s0 must not move it; docs/pd.md).
+      compressive_strength: 11.84e6  # [Pa]
     regions:
       - {min: [0.0, -20.0, -0.8722], max: [70.0, 20.0, 0.1278]}
     embedded:                        # 3 layers (delta) in the first FEM ring

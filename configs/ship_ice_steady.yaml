@@ -18,12 +18,15 @@ modules:
       youngs_modulus: 6.83e9       # E (Table 3)
       poissons_ratio: 0.25
       density: 894                 # rho_i
-      # s0 = sigma_f / E (Table 3 bending strength 2.96 MPa): bonds fail at the ice's strength.
-      # Eq. 18 from K_IC = 115 kPa m^0.5 gives s0 = 1.29e-5 at this delta, i.e. bonds failing at
-      # 0.09 MPa, 33x weaker than the ice Lindqvist's formula assumes; the ice then shatters into
-      # loose particles and the mean load is ~1.5 kN instead of ~0.1 MN (docs/ship.md, "load").
-      critical_stretch: 4.334e-4   # 2.96e6 / 6.83e9
-      compressive_factor: 4        # |s_c| = 4 s0
+      # Bonds fail where the sheet's bending moment reaches sigma_f h^2 / 6, Table 3's bending
+      # strength as the beam test that measures it defines it: s0 from the lattice sheet's own
+      # bending stiffness (docs/pd.md, "A thin sheet in bending"): 1.02e-3 at these 2 layers,
+      # where s0 = sigma_f / E (4.334e-4) broke the sheet at 0.42 sigma_f. Eq. 18 from K_IC =
+      # 115 kPa m^0.5 gives s0 = 1.29e-5 at this delta: the ice shatters (docs/ship.md, "load").
+      flexural_strength: 2.96e6    # sigma_f [Pa] (Table 3)
+      # The compressive limit as a stress, |s_c| = sigma_c / E: 4 sigma_f = 11.84 MPa, what these
+      # scenes had as 4 s0 with s0 = sigma_f / E (the calibrated s0 must not move it; docs/pd.md).
+      compressive_strength: 11.84e6  # [Pa]
     regions:
       - {min: [0.0, -20.0, -0.8722], max: [40.0, 20.0, 0.1278]}
     boundary:                      # fixed outer edges (delta wide) except x = 0

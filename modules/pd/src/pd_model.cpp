@@ -50,7 +50,7 @@ void Model::build(const Config& cfg) {
   volume_ = dim_ == 3 ? dx_ * dx_ * dx_ : dx_ * dx_ * cfg.thickness;
   c_ = floe::pd::micromodulus(cfg);
   s0_ = cfg.critical_stretch;
-  sc_ = std::isfinite(cfg.compressive_factor) && std::isfinite(s0_) ? cfg.compressive_factor * s0_ : kInf;
+  sc_ = cfg.compressiveStretch(s0_);
 
   // Lattice index range covering all boxes.
   std::array<long, 3> lo{0, 0, 0}, hi{0, 0, 0};

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -72,6 +73,11 @@ struct Config {
   double critical_stretch = kInf;     // s0 (eq. 4); inf: no failure
   double compressive_factor = kInf;   // |s_c| = k s0; inf: no compressive failure
   double flexural_strength = 0;       // > 0: s0 from the sheet's flexural strength [Pa] (PdModule::setup)
+  double compressive_strength = 0;    // > 0: |s_c| = sigma_c / E [Pa] instead of k s0
+  double compressiveStretch(double s0) const {  // |s_c|
+    if (compressive_strength > 0) return compressive_strength / youngs_modulus;
+    return std::isfinite(compressive_factor) && std::isfinite(s0) ? compressive_factor * s0 : kInf;
+  }
   bool surface_correction = true;     // Madenci & Oterkus energy method
   // Stiffness factor of the bonds between a real and an embedded particle (PD-FEM coupling):
   // 1 = full bonds (the paper); 0.5 = only the real particle's half of the bond energy, since

@@ -182,9 +182,17 @@ Config parseConfig(const floe::Params& p) {
     c.critical_stretch = criticalStretchFromG0(dim, m.number("fracture_energy", floe::Range::positive()), c.youngs_modulus, delta);
   if (m.has("fracture_toughness"))
     c.critical_stretch = criticalStretchFromKIC(dim, m.number("fracture_toughness", floe::Range::positive()), c.youngs_modulus, delta);
+  if (m.has("compressive_factor") && m.has("compressive_strength"))
+    m.fail("compressive_strength", "give one of compressive_factor, compressive_strength");
   if (m.has("compressive_factor")) {
     c.compressive_factor = m.number("compressive_factor", floe::Range::positive());
     if (!given) m.fail("compressive_factor", "needs a tensile critical stretch");
+  }
+  // The compressive limit as a stress, |s_c| = sigma_c / E: in-plane compression stretches every
+  // bond of a sheet by the strain, whatever its layer count, so it does not follow a calibrated s0.
+  if (m.has("compressive_strength")) {
+    c.compressive_strength = m.number("compressive_strength", floe::Range::positive());
+    if (!given) m.fail("compressive_strength", "needs a tensile critical stretch");
   }
   m.finish();
 

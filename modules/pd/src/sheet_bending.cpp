@@ -107,7 +107,7 @@ SheetBending Model::sheetBending() const {
 void Model::setCriticalStretch(double s0) {
   s0_ = s0;
   cfg_.critical_stretch = s0;
-  sc_ = std::isfinite(cfg_.compressive_factor) && std::isfinite(s0_) ? cfg_.compressive_factor * s0_ : kInf;
+  sc_ = cfg_.compressiveStretch(s0_);
 }
 
 }  // namespace floe::pd

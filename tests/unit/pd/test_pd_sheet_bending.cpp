@@ -109,6 +109,31 @@ regions: [{min: [0, 0, 0], max: [12, 12, 1]}]
   }
 }
 
+// `compressive_strength` keeps the compressive limit a stress, |s_c| = sigma_c / E, when s0 is
+// calibrated from the flexural strength: uniform in-plane compression at 0.99 (1.01) of that
+// strain breaks no (some) bond, in the module's own model after its setup.
+TEST_CASE("PD compressive_strength: the compressive limit stays sigma_c / E under flexural_strength", "[pd][sheet_bending]") {
+  const double sigma_c = 11.84e6, E = 6.83e9;
+  for (double f : {0.99, 1.01}) {
+    floe::pd::PdModule mod;
+    mod.configure(floe::Params(floe::parseYaml(R"(dimension: 3
+dx: 0.5
+origin: [0, 0, 0]
+material: {youngs_modulus: 6.83e9, density: 894, flexural_strength: 2.96e6, compressive_strength: 11.84e6}
+regions: [{min: [0, 0, 0], max: [12, 12, 1]}]
+)", "test"), "pd"));
+    mod.setup();
+    auto& m = mod.model();
+    CHECK(m.config().critical_stretch > 2.0 * 2.96e6 / E);  // calibrated (2 layers)
+    const double strain = f * sigma_c / E;
+    for (auto g : m.particleSites()) m.ux()[g] = -strain * m.position(g)[0];
+    m.computeForces(false);
+    INFO("compression " << f << " x sigma_c / E");
+    if (f < 1) CHECK(m.brokenBonds() == 0);
+    else CHECK(m.brokenBonds() > 0);
+  }
+}
+
 TEST_CASE("PD flexural_strength: refused where there is no sheet to bend", "[pd][sheet_bending]") {
   auto refused = [](const std::string& yaml, const std::string& what, bool at_setup) {
     INFO(yaml);
@@ -131,4 +156,7 @@ TEST_CASE("PD flexural_strength: refused where there is no sheet to bend", "[pd]
   flexural_strength: 2.96e6}, regions: [{min: [0, 0], max: [12, 12]}]})", "flexural_strength", false);
   refused(R"({dimension: 3, dx: 0.5, material: {youngs_modulus: 6.83e9, density: 894, flexural_strength: 2.96e6,
   critical_stretch: 1e-3}, regions: [{min: [0, 0, 0], max: [12, 12, 1]}]})", "one of", false);
+  refused(R"({dimension: 3, dx: 0.5, material: {youngs_modulus: 6.83e9, density: 894, flexural_strength: 2.96e6,
+  compressive_factor: 4, compressive_strength: 1e7}, regions: [{min: [0, 0, 0], max: [12, 12, 1]}]})",
+          "material.compressive_strength", false);
 }
