@@ -1,5 +1,7 @@
 #include "floe/output.hpp"
 
+#include "floe/cells.hpp"
+
 #include <hdf5.h>
 
 #include <cstdio>
@@ -26,10 +28,10 @@ const char* topologyName(Topology t) {
 
 int nodesPerCell(Topology t) {
   switch (t) {
-    case Topology::Polyvertex: return 1;
-    case Topology::Triangle: return 3;
-    case Topology::Quadrilateral: return 4;
-    case Topology::Hexahedron: return 8;
+    case Topology::Polyvertex: return cells::nodeCount(cells::CellType::Point);
+    case Topology::Triangle: return cells::nodeCount(cells::CellType::Tri3);
+    case Topology::Quadrilateral: return cells::nodeCount(cells::CellType::Quad4);
+    case Topology::Hexahedron: return cells::nodeCount(cells::CellType::Hex8);
   }
   return 1;
 }

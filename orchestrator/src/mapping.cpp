@@ -12,6 +12,8 @@
 
 namespace floe::orch {
 
+using cells::CellType;
+
 namespace {
 
 // A uniform bucket grid over a bounding box.
@@ -58,28 +60,6 @@ std::string pointStr(const double* p) {
 }
 
 }  // namespace
-
-void Mapping::hex8Shape(const double xi[3], double n[8], double dn[8][3]) {
-  static const int s[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
-                              {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
-  for (int i = 0; i < 8; ++i) {
-    double a = 1 + s[i][0] * xi[0], b = 1 + s[i][1] * xi[1], c = 1 + s[i][2] * xi[2];
-    n[i] = a * b * c / 8;
-    dn[i][0] = s[i][0] * b * c / 8;
-    dn[i][1] = a * s[i][1] * c / 8;
-    dn[i][2] = a * b * s[i][2] / 8;
-  }
-}
-
-void Mapping::quad4Shape(const double xi[2], double n[4], double dn[4][2]) {
-  static const int s[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-  for (int i = 0; i < 4; ++i) {
-    double a = 1 + s[i][0] * xi[0], b = 1 + s[i][1] * xi[1];
-    n[i] = a * b / 4;
-    dn[i][0] = s[i][0] * b / 4;
-    dn[i][1] = a * s[i][1] / 4;
-  }
-}
 
 Mapping Mapping::identity(std::size_t n) {
   Mapping m;
@@ -141,6 +121,7 @@ Mapping Mapping::nearest(const MeshData& rows, const MeshData& cols) {
 namespace {
 
 struct Located {
+  CellType type = CellType::Point;
   int nodes_per_cell = 0;
   std::vector<std::uint32_t> cell;        // host cell of each row point
   std::vector<std::array<double, 3>> xi;  // its natural coordinates there
@@ -149,16 +130,18 @@ struct Located {
 // The host cell and natural coordinates of every row point in the cells of `cols`.
 // `what` names the mapping in the messages. Throws naming the first point outside every cell.
 Located locate(const MeshData& rows, const MeshData& cols, const char* what) {
-  int k = cols.nodesPerCell();
-  if (k == 0)
+  const CellType type = cols.cellType();
+  if (type != CellType::Hex8 && type != CellType::Quad4)
     throw std::runtime_error(std::string(what) + " needs a mesh with hex8 or quad4 cells; " + cols.name + " has " +
                              (cols.cell_type.empty() ? std::string("points only") : cols.cell_type));
-  bool hex = k == 8;
+  const int k = cells::nodeCount(type);
+  const bool hex = type == CellType::Hex8;
   std::size_t ncell = cols.cells.size() / k, nr = rows.pointCount();
   for (std::int64_t id : cols.cells)
     if (id < 0 || static_cast<std::size_t>(id) >= cols.pointCount())
       throw std::runtime_error("mesh " + cols.name + ": cell node index " + std::to_string(id) + " out of range");
   Located L;
+  L.type = type;
   L.nodes_per_cell = k;
   L.cell.assign(nr, 0);
   L.xi.assign(nr, {0, 0, 0});
@@ -214,28 +197,27 @@ Located locate(const MeshData& rows, const MeshData& cols, const char* what) {
         if (!inside) continue;
         // Newton iteration for the natural coordinates of p in cell c.
         double xi[3] = {0, 0, 0};
-        double n[8], dn8[8][3], dn4[4][2];
+        double n[cells::kMaxNodes], dn[cells::kMaxNodes][3];
         bool converged = false;
         for (int it = 0; it < 30; ++it) {
           double x[3] = {0, 0, 0};
           Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
+          cells::shape(type, xi, n, dn);
           if (hex) {
-            Mapping::hex8Shape(xi, n, dn8);
             for (int a = 0; a < 8; ++a) {
               const double* q = &cols.points[3 * cols.cells[c * 8 + a]];
               for (int d = 0; d < 3; ++d) {
                 x[d] += n[a] * q[d];
-                for (int e = 0; e < 3; ++e) J(d, e) += dn8[a][e] * q[d];
+                for (int e = 0; e < 3; ++e) J(d, e) += dn[a][e] * q[d];
               }
             }
           } else {
-            Mapping::quad4Shape(xi, n, dn4);
             J(2, 2) = 1;
             for (int a = 0; a < 4; ++a) {
               const double* q = &cols.points[3 * cols.cells[c * 4 + a]];
               for (int d = 0; d < 2; ++d) {
                 x[d] += n[a] * q[d];
-                for (int e = 0; e < 2; ++e) J(d, e) += dn4[a][e] * q[d];
+                for (int e = 0; e < 2; ++e) J(d, e) += dn[a][e] * q[d];
               }
             }
             x[2] = p[2];
@@ -270,11 +252,6 @@ Located locate(const MeshData& rows, const MeshData& cols, const char* what) {
   return L;
 }
 
-// Faces of the reference cells as (natural direction d, side s = -1/+1) -> local nodes, in
-// cyclic order so that a face is a quad4 (hex8) or a 2-node edge (quad4) in its own right.
-const int kHexFace[6][4] = {{0, 3, 7, 4}, {1, 2, 6, 5}, {0, 1, 5, 4}, {3, 2, 6, 7}, {0, 1, 2, 3}, {4, 5, 6, 7}};
-const int kQuadEdge[4][2] = {{0, 3}, {1, 2}, {0, 1}, {3, 2}};
-
 }  // namespace
 
 Mapping Mapping::cellInterpolation(const MeshData& rows, const MeshData& cols) {
@@ -284,10 +261,9 @@ Mapping Mapping::cellInterpolation(const MeshData& rows, const MeshData& cols) {
   Mapping m;
   m.cols_ = cols.pointCount();
   m.offsets_.resize(nr + 1, 0);
-  double n[8], dn8[8][3], dn4[4][2];
+  double n[cells::kMaxNodes];
   for (std::size_t i = 0; i < nr; ++i) {
-    if (k == 8) hex8Shape(L.xi[i].data(), n, dn8);
-    else quad4Shape(L.xi[i].data(), n, dn4);
+    cells::shape(L.type, L.xi[i].data(), n);
     for (int a = 0; a < k; ++a) {
       m.index_.push_back(static_cast<std::uint32_t>(cols.cells[L.cell[i] * k + a]));
       m.weight_.push_back(n[a]);
@@ -300,12 +276,14 @@ Mapping Mapping::cellInterpolation(const MeshData& rows, const MeshData& cols) {
 std::vector<std::vector<std::int64_t>> Mapping::interfaceSegment(const MeshData& rows, const MeshData& cols) {
   Located L = locate(rows, cols, "projection");
   const int k = L.nodes_per_cell;
-  const bool hex = k == 8;
-  const int nfaces = hex ? 6 : 4, fn = hex ? 4 : 2;
+  // The faces of floe/cells.hpp: face 2d is the side xi_d = -1, face 2d + 1 the side xi_d = +1.
+  const cells::Reference& ref = cells::reference(L.type);
+  const int nfaces = ref.faces;
   const std::size_t ncell = cols.cells.size() / k;
   auto faceNodes = [&](std::size_t c, int f) {
-    std::vector<std::int64_t> v(fn);
-    for (int a = 0; a < fn; ++a) v[a] = cols.cells[c * k + (hex ? kHexFace[f][a] : kQuadEdge[f][a])];
+    const cells::Face& face = ref.face[f];
+    std::vector<std::int64_t> v(face.nodes);
+    for (int a = 0; a < face.nodes; ++a) v[a] = cols.cells[c * k + face.node[a]];
     return v;
   };
   auto faceKey = [&](std::size_t c, int f) {
@@ -333,15 +311,15 @@ std::vector<std::vector<std::int64_t>> Mapping::interfaceSegment(const MeshData&
     double tmin = std::numeric_limits<double>::infinity(), tmax = -tmin;
     std::size_t len = 0;
     for (std::size_t guard = 0; guard <= ncell; ++guard) {
-      const int d = f / 2;
-      const double s = f % 2 ? 1.0 : -1.0;  // side of the entry face
+      const int d = cells::faceAxis(f);
+      const double s = cells::faceSide(f);  // side of the entry face
       for (std::uint32_t i : in_cell[c]) {
         const double t = static_cast<double>(len) + 0.5 * (1.0 - s * L.xi[i][d]);
         tmin = std::min(tmin, t);
         tmax = std::max(tmax, t);
       }
       ++len;
-      const int exit = f ^ 1;  // the opposite face
+      const int exit = cells::opposite(f);
       const auto& across = faces.at(faceKey(c, exit));
       if (across.size() < 2) break;
       const auto& next = across[0].first == c ? across[1] : across[0];
@@ -363,7 +341,7 @@ std::vector<std::vector<std::int64_t>> Mapping::interfaceSegment(const MeshData&
 
 Mapping Mapping::projection(const MeshData& rows, const MeshData& cols) {
   const auto segment = interfaceSegment(rows, cols);
-  const bool hex = cols.nodesPerCell() == 8;
+  const bool hex = cols.cellType() == CellType::Hex8;
   const std::size_t nr = rows.pointCount();
   Mapping m;
   m.cols_ = cols.pointCount();
@@ -384,7 +362,7 @@ Mapping Mapping::projection(const MeshData& rows, const MeshData& cols) {
   for (std::size_t i = 0; i < nr; ++i) {
     const double* p = &rows.points[3 * i];
     double best = std::numeric_limits<double>::infinity();
-    double best_w[4] = {0, 0, 0, 0};
+    double best_w[cells::kMaxNodes] = {0, 0, 0, 0, 0, 0, 0, 0};
     std::size_t best_f = 0;
     for (std::size_t f = 0; f < segment.size(); ++f) {
       double lb = 0;
@@ -395,7 +373,7 @@ Mapping Mapping::projection(const MeshData& rows, const MeshData& cols) {
       if (lb > best) continue;
       const double* X[4];
       for (std::size_t a = 0; a < segment[f].size(); ++a) X[a] = &cols.points[3 * segment[f][a]];
-      double w[4] = {0, 0, 0, 0}, x[3] = {0, 0, 0};
+      double w[cells::kMaxNodes] = {0, 0, 0, 0, 0, 0, 0, 0}, x[3] = {0, 0, 0};
       if (!hex) {  // edge X0-X1: the closest point, clamped to the edge
         double num = 0, den = 0;
         for (int d = 0; d < 3; ++d) {
@@ -406,9 +384,9 @@ Mapping Mapping::projection(const MeshData& rows, const MeshData& cols) {
         w[0] = 1 - t;
         w[1] = t;
       } else {  // bilinear face: Gauss-Newton for the closest point, clamped to [-1, 1]^2
-        double a[2] = {0, 0}, dn[4][2];
+        double a[3] = {0, 0, 0}, dn[cells::kMaxNodes][3];
         for (int it = 0; it < 50; ++it) {
-          quad4Shape(a, w, dn);
+          cells::shape(CellType::Quad4, a, w, dn);
           double r[3] = {0, 0, 0}, J[3][2] = {{0, 0}, {0, 0}, {0, 0}};
           for (int q = 0; q < 4; ++q)
             for (int d = 0; d < 3; ++d) {
@@ -434,7 +412,7 @@ Mapping Mapping::projection(const MeshData& rows, const MeshData& cols) {
           a[1] = n1;
           if (done) break;
         }
-        quad4Shape(a, w, dn);
+        cells::shape(CellType::Quad4, a, w, dn);
       }
       for (std::size_t q = 0; q < segment[f].size(); ++q)
         for (int d = 0; d < 3; ++d) x[d] += w[q] * X[q][d];
@@ -442,7 +420,7 @@ Mapping Mapping::projection(const MeshData& rows, const MeshData& cols) {
       if (dist < best) {
         best = dist;
         best_f = f;
-        std::copy(w, w + 4, best_w);
+        std::copy(w, w + cells::kMaxNodes, best_w);
       }
     }
     for (std::size_t q = 0; q < segment[best_f].size(); ++q) {

@@ -12,15 +12,19 @@
 #include <string>
 #include <vector>
 
+#include "floe/cells.hpp"
+
 namespace floe::orch {
 
 struct MeshData {
   std::string name;                 // "fem/interface"
   std::vector<double> points;       // 3 per point
-  std::string cell_type;            // "", "hex8", "quad4"
+  std::string cell_type;            // a floe/cells.hpp name: "" (points only), "tri3", "quad4", "hex8"
   std::vector<std::int64_t> cells;  // node indices (VTK order)
   std::size_t pointCount() const { return points.size() / 3; }
-  int nodesPerCell() const { return cell_type == "hex8" ? 8 : cell_type == "quad4" ? 4 : 0; }
+  // Throws std::runtime_error naming the mesh for an unknown cell type.
+  cells::CellType cellType() const { return cells::parseName(cell_type, "mesh " + name); }
+  int nodesPerCell() const { return cells::nodeCount(cellType()); }
 };
 
 class Mapping {
@@ -40,8 +44,8 @@ class Mapping {
   // Throws like cellInterpolation for points outside every cell, and if no segment is found.
   static Mapping projection(const MeshData& rows, const MeshData& cols);
   // The interface segment of projection(): the boundary faces of the cells of `cols` (faces of
-  // one cell only) that the row points lie against (see mapping.cpp), as node lists (4 for a
-  // hex8 face in cyclic order, 2 for a quad4 edge).
+  // one cell only) that the row points lie against (see mapping.cpp), as node lists in the
+  // order of floe/cells.hpp's faces (4 for a hex8 face, 2 for a quad4 edge).
   static std::vector<std::vector<std::int64_t>> interfaceSegment(const MeshData& rows, const MeshData& cols);
 
   std::size_t rows() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
@@ -50,10 +54,6 @@ class Mapping {
   void apply(std::span<const double> in, std::span<double> out, int components) const;
   // out (cols x c) = M^T in (rows x c)
   void applyTranspose(std::span<const double> in, std::span<double> out, int components) const;
-
-  // Shape functions of the reference cells, natural coordinates in [-1, 1].
-  static void hex8Shape(const double xi[3], double n[8], double dn[8][3]);
-  static void quad4Shape(const double xi[2], double n[4], double dn[4][2]);
 
  private:
   std::size_t cols_ = 0;

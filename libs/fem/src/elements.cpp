@@ -7,13 +7,18 @@
 
 #include <Eigen/Dense>
 
+#include "floe/cells.hpp"
+
 namespace floe::fem {
 
 namespace {
 
-constexpr double kHexXi[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
-                                 {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
-constexpr double kQuadXi[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+using cells::CellType;
+
+// The nodes and shape functions of the reference cells are floe/cells.hpp's. The 2 x 2 (x 2)
+// Gauss points are the nodes' natural coordinates times 1/sqrt(3), in node order.
+const auto& kHexXi = cells::reference(CellType::Hex8).xi;
+const auto& kQuadXi = cells::reference(CellType::Quad4).xi;
 const double kGauss = 1.0 / std::sqrt(3.0);
 
 using Mat6 = Eigen::Matrix<double, 6, 6>;
@@ -30,13 +35,23 @@ Mat6 elasticity3d(const Material& m) {
 
 // dN/dxi (3 x 8) at natural coordinates.
 Eigen::Matrix<double, 3, 8> hexDShape(double xi, double eta, double zeta) {
+  const double x[3] = {xi, eta, zeta};
+  double N[cells::kMaxNodes], dN[cells::kMaxNodes][3];
+  cells::shape(CellType::Hex8, x, N, dN);
   Eigen::Matrix<double, 3, 8> d;
-  for (int i = 0; i < 8; ++i) {
-    const double a = kHexXi[i][0], b = kHexXi[i][1], c = kHexXi[i][2];
-    d(0, i) = 0.125 * a * (1 + b * eta) * (1 + c * zeta);
-    d(1, i) = 0.125 * b * (1 + a * xi) * (1 + c * zeta);
-    d(2, i) = 0.125 * c * (1 + a * xi) * (1 + b * eta);
-  }
+  for (int i = 0; i < 8; ++i)
+    for (int k = 0; k < 3; ++k) d(k, i) = dN[i][k];
+  return d;
+}
+
+// dN/dxi (2 x 4) at natural coordinates.
+Eigen::Matrix<double, 2, 4> quadDShape(double xi, double eta) {
+  const double x[3] = {xi, eta, 0};
+  double N[cells::kMaxNodes], dN[cells::kMaxNodes][3];
+  cells::shape(CellType::Quad4, x, N, dN);
+  Eigen::Matrix<double, 2, 4> d;
+  for (int i = 0; i < 4; ++i)
+    for (int k = 0; k < 2; ++k) d(k, i) = dN[i][k];
   return d;
 }
 
@@ -55,15 +70,6 @@ void fillB3(B& Bm, int col, const Eigen::Vector3d& g) {
 }
 
 }  // namespace
-
-void hex8Shape(double xi, double eta, double zeta, double (&N)[8]) {
-  for (int i = 0; i < 8; ++i)
-    N[i] = 0.125 * (1 + kHexXi[i][0] * xi) * (1 + kHexXi[i][1] * eta) * (1 + kHexXi[i][2] * zeta);
-}
-
-void quad4Shape(double xi, double eta, double (&N)[4]) {
-  for (int i = 0; i < 4; ++i) N[i] = 0.25 * (1 + kQuadXi[i][0] * xi) * (1 + kQuadXi[i][1] * eta);
-}
 
 double hex8Stiffness(const double (&xe)[8][3], const Material& m, Formulation f, double* K) {
   Eigen::Matrix<double, 8, 3> X;
@@ -117,8 +123,9 @@ void hex8LumpedMass(const double (&xe)[8][3], double rho, double (&mass)[8]) {
   for (int g = 0; g < 8; ++g) {
     const double xi = kHexXi[g][0] * kGauss, eta = kHexXi[g][1] * kGauss, zeta = kHexXi[g][2] * kGauss;
     const double detJ = (hexDShape(xi, eta, zeta) * X).determinant();
-    double N[8];
-    hex8Shape(xi, eta, zeta, N);
+    const double x[3] = {xi, eta, zeta};
+    double N[cells::kMaxNodes];
+    cells::shape(CellType::Hex8, x, N);
     for (int i = 0; i < 8; ++i) mass[i] += rho * N[i] * detJ;
   }
 }
@@ -133,15 +140,7 @@ double quad4Stiffness(const double (&xe)[4][2], const Material& m, double t, For
   D(0, 0) = D(1, 1) = s;
   D(0, 1) = D(1, 0) = s * m.nu;
   D(2, 2) = s * (1 - m.nu) / 2;
-  auto dShape = [](double xi, double eta) {
-    Eigen::Matrix<double, 2, 4> d;
-    for (int i = 0; i < 4; ++i) {
-      d(0, i) = 0.25 * kQuadXi[i][0] * (1 + kQuadXi[i][1] * eta);
-      d(1, i) = 0.25 * kQuadXi[i][1] * (1 + kQuadXi[i][0] * xi);
-    }
-    return d;
-  };
-  const Eigen::Matrix2d J0 = dShape(0, 0) * X;
+  const Eigen::Matrix2d J0 = quadDShape(0, 0) * X;
   const double det0 = J0.determinant();
   if (!(det0 > 0)) throw std::runtime_error("quad4 element with non-positive area (node order?)");
   const Eigen::Matrix2d J0inv = J0.inverse();
@@ -157,7 +156,7 @@ double quad4Stiffness(const double (&xe)[4][2], const Material& m, double t, For
   };
   for (int g = 0; g < 4; ++g) {
     const double xi = kQuadXi[g][0] * kGauss, eta = kQuadXi[g][1] * kGauss;
-    const auto dN = dShape(xi, eta);
+    const auto dN = quadDShape(xi, eta);
     const Eigen::Matrix2d J = dN * X;
     const double detJ = J.determinant();
     if (!(detJ > 0)) throw std::runtime_error("quad4 element with non-positive Jacobian");
@@ -188,15 +187,14 @@ void quad4LumpedMass(const double (&xe)[4][2], double rho, double t, double (&ma
   for (double& v : mass) v = 0;
   for (int g = 0; g < 4; ++g) {
     const double xi = kQuadXi[g][0] * kGauss, eta = kQuadXi[g][1] * kGauss;
-    double N[4];
-    quad4Shape(xi, eta, N);
+    const double x[3] = {xi, eta, 0};
+    double N[cells::kMaxNodes], dN[cells::kMaxNodes][3];
+    cells::shape(CellType::Quad4, x, N, dN);
     double J[2][2] = {{0, 0}, {0, 0}};
     for (int i = 0; i < 4; ++i) {
-      const double dxi = 0.25 * kQuadXi[i][0] * (1 + kQuadXi[i][1] * eta);
-      const double deta = 0.25 * kQuadXi[i][1] * (1 + kQuadXi[i][0] * xi);
       for (int c = 0; c < 2; ++c) {
-        J[0][c] += dxi * xe[i][c];
-        J[1][c] += deta * xe[i][c];
+        J[0][c] += dN[i][0] * xe[i][c];
+        J[1][c] += dN[i][1] * xe[i][c];
       }
     }
     const double detJ = J[0][0] * J[1][1] - J[0][1] * J[1][0];

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "floe/cells.hpp"
+
 namespace floe::fem {
 
 Mesh buildBoxMesh(ElementType type, const std::vector<Box>& boxes) {
@@ -14,7 +16,7 @@ Mesh buildBoxMesh(ElementType type, const std::vector<Box>& boxes) {
   Mesh m;
   m.type = type;
   m.dim = type == ElementType::Hex8 ? 3 : 2;
-  m.nodes_per_element = type == ElementType::Hex8 ? 8 : 4;
+  m.nodes_per_element = cells::nodeCount(cellType(type));
   double min_edge = std::numeric_limits<double>::infinity();
   for (const Box& b : boxes)
     for (int a = 0; a < m.dim; ++a) min_edge = std::min(min_edge, b.size[a] / b.divisions[a]);
@@ -104,10 +106,6 @@ bool inBox(const Mesh& m, const Selection& s, const double* x) {
   return true;
 }
 
-constexpr int kHexFaces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
-                                 {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-constexpr int kQuadEdges[4][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
-
 }  // namespace
 
 std::vector<std::int64_t> selectNodes(const Mesh& m, const Selection& s) {
@@ -144,10 +142,15 @@ std::vector<double> faceNodeAreas(const Mesh& m, const Selection& s, double thic
   std::vector<double> area(m.nodeCount(), 0.0);
   const int npe = m.nodes_per_element;
   const double g = 1.0 / std::sqrt(3.0);
+  // The faces of the reference cell (floe/cells.hpp). A face of a hex8 is a quad4 in its own
+  // right, a face of a quad4 a 2-node edge. For a node of a box mesh only one face of each
+  // element lies on the selection's plane, so the order of the faces does not matter here.
+  const cells::Reference& ref = cells::reference(m.dim == 3 ? cells::CellType::Hex8 : cells::CellType::Quad4);
   for (std::size_t e = 0; e < m.elementCount(); ++e) {
     const std::int64_t* en = &m.conn[e * npe];
     if (m.dim == 3) {
-      for (const auto& f : kHexFaces) {
+      for (int fi = 0; fi < ref.faces; ++fi) {
+        const auto& f = ref.face[fi].node;
         const double* p[4];
         double c[3] = {0, 0, 0};
         bool on = true;
@@ -159,16 +162,14 @@ std::vector<double> faceNodeAreas(const Mesh& m, const Selection& s, double thic
         if (!on || !inBox(m, s, c)) continue;
         // Bilinear face, 2x2 Gauss points: area_i = integral N_i |x_s x x_t| ds dt.
         for (int q = 0; q < 4; ++q) {
-          const double sq = (q & 1 ? g : -g), tq = (q & 2 ? g : -g);
-          const double N[4] = {0.25 * (1 - sq) * (1 - tq), 0.25 * (1 + sq) * (1 - tq),
-                               0.25 * (1 + sq) * (1 + tq), 0.25 * (1 - sq) * (1 + tq)};
-          const double dS[4] = {-0.25 * (1 - tq), 0.25 * (1 - tq), 0.25 * (1 + tq), -0.25 * (1 + tq)};
-          const double dT[4] = {-0.25 * (1 - sq), -0.25 * (1 + sq), 0.25 * (1 + sq), 0.25 * (1 - sq)};
+          const double st[3] = {q & 1 ? g : -g, q & 2 ? g : -g, 0};
+          double N[cells::kMaxNodes], dN[cells::kMaxNodes][3];
+          cells::shape(cells::CellType::Quad4, st, N, dN);
           double xs[3] = {0, 0, 0}, xt[3] = {0, 0, 0};
           for (int i = 0; i < 4; ++i)
             for (int a = 0; a < 3; ++a) {
-              xs[a] += dS[i] * p[i][a];
-              xt[a] += dT[i] * p[i][a];
+              xs[a] += dN[i][0] * p[i][a];
+              xt[a] += dN[i][1] * p[i][a];
             }
           const double nx = xs[1] * xt[2] - xs[2] * xt[1], ny = xs[2] * xt[0] - xs[0] * xt[2],
                        nz = xs[0] * xt[1] - xs[1] * xt[0];
@@ -177,7 +178,8 @@ std::vector<double> faceNodeAreas(const Mesh& m, const Selection& s, double thic
         }
       }
     } else {
-      for (const auto& ed : kQuadEdges) {
+      for (int fi = 0; fi < ref.faces; ++fi) {
+        const auto& ed = ref.face[fi].node;
         const double* a = &m.x[3 * en[ed[0]]];
         const double* b = &m.x[3 * en[ed[1]]];
         const double c[3] = {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, 0};

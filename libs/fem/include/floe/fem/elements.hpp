@@ -1,8 +1,8 @@
 // Element matrices of small-strain linear elasticity (floe_fem_core).
 //
-// Hex8: 8-node trilinear hexahedron, node order of VTK/XDMF (natural coordinates
-// (-1,-1,-1),(1,-1,-1),(1,1,-1),(-1,1,-1), then the same at zeta = +1), dof 3*i+c.
-// Quad4: 4-node bilinear plane-stress quadrilateral with thickness, dof 2*i+c.
+// Hex8: 8-node trilinear hexahedron, Quad4: 4-node bilinear plane-stress quadrilateral with
+// thickness; nodes, node order (VTK's) and shape functions are those of floe/cells.hpp, dof
+// 3*i+c (hex8) and 2*i+c (quad4).
 //
 // Formulation::Incompatible adds Wilson's incompatible bending modes P_k = 1 - xi_k^2 with
 // Taylor's correction (derivatives from the centre Jacobian J0, scaled by det J0 / det J), so
@@ -14,9 +14,13 @@
 
 #include <array>
 
+#include "floe/cells.hpp"
+
 namespace floe::fem {
 
 enum class ElementType { Hex8, Quad4 };
+// The reference cell of an element type.
+inline cells::CellType cellType(ElementType t) { return t == ElementType::Hex8 ? cells::CellType::Hex8 : cells::CellType::Quad4; }
 enum class Formulation { Incompatible, Full };
 
 struct Material {
@@ -36,9 +40,5 @@ void hex8LumpedMass(const double (&xe)[8][3], double rho, double (&mass)[8]);
 double quad4Stiffness(const double (&xe)[4][2], const Material& m, double thickness, Formulation f,
                       double* K);
 void quad4LumpedMass(const double (&xe)[4][2], double rho, double thickness, double (&mass)[4]);
-
-// Shape functions at natural coordinates (used for probes and tests).
-void hex8Shape(double xi, double eta, double zeta, double (&N)[8]);
-void quad4Shape(double xi, double eta, double (&N)[4]);
 
 }  // namespace floe::fem

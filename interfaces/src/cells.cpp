@@ -1,0 +1,164 @@
+#include "floe/cells.hpp"
+
+#include <stdexcept>
+
+namespace floe::cells {
+
+namespace {
+
+Reference makePoint() {
+  Reference r;
+  r.type = CellType::Point;
+  r.name = "";
+  r.dim = 0;
+  r.nodes = 1;
+  r.face_type = CellType::Point;
+  r.faces = 0;
+  return r;
+}
+
+Reference makeLine2() {
+  Reference r;
+  r.type = CellType::Line2;
+  r.name = "line2";
+  r.dim = 1;
+  r.nodes = 2;
+  r.xi[0] = {-1, 0, 0};
+  r.xi[1] = {1, 0, 0};
+  r.face_type = CellType::Point;
+  r.faces = 2;
+  r.face[0] = {1, {0}, {-1, 0, 0}, 1};
+  r.face[1] = {1, {1}, {1, 0, 0}, 1};
+  return r;
+}
+
+Reference makeTri3() {
+  Reference r;
+  r.type = CellType::Tri3;
+  r.name = "tri3";
+  r.dim = 2;
+  r.nodes = 3;
+  r.xi[0] = {0, 0, 0};
+  r.xi[1] = {1, 0, 0};
+  r.xi[2] = {0, 1, 0};
+  r.face_type = CellType::Line2;
+  r.faces = 3;
+  r.face[0] = {2, {0, 1}, {0, -1, 0}, 0};
+  r.face[1] = {2, {1, 2}, {1, 1, 0}, 1};
+  r.face[2] = {2, {2, 0}, {-1, 0, 0}, 0};
+  return r;
+}
+
+Reference makeQuad4() {
+  Reference r;
+  r.type = CellType::Quad4;
+  r.name = "quad4";
+  r.dim = 2;
+  r.nodes = 4;
+  r.xi[0] = {-1, -1, 0};
+  r.xi[1] = {1, -1, 0};
+  r.xi[2] = {1, 1, 0};
+  r.xi[3] = {-1, 1, 0};
+  r.face_type = CellType::Line2;
+  r.faces = 4;
+  r.face[faceOf(0, -1)] = {2, {3, 0}, {-1, 0, 0}, 1};
+  r.face[faceOf(0, 1)] = {2, {1, 2}, {1, 0, 0}, 1};
+  r.face[faceOf(1, -1)] = {2, {0, 1}, {0, -1, 0}, 1};
+  r.face[faceOf(1, 1)] = {2, {2, 3}, {0, 1, 0}, 1};
+  return r;
+}
+
+Reference makeHex8() {
+  Reference r;
+  r.type = CellType::Hex8;
+  r.name = "hex8";
+  r.dim = 3;
+  r.nodes = 8;
+  r.xi = {{{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}, {-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}}};
+  r.face_type = CellType::Quad4;
+  r.faces = 6;
+  r.face[faceOf(0, -1)] = {4, {3, 0, 4, 7}, {-1, 0, 0}, 1};
+  r.face[faceOf(0, 1)] = {4, {1, 2, 6, 5}, {1, 0, 0}, 1};
+  r.face[faceOf(1, -1)] = {4, {0, 1, 5, 4}, {0, -1, 0}, 1};
+  r.face[faceOf(1, 1)] = {4, {2, 3, 7, 6}, {0, 1, 0}, 1};
+  r.face[faceOf(2, -1)] = {4, {0, 3, 2, 1}, {0, 0, -1}, 1};
+  r.face[faceOf(2, 1)] = {4, {4, 5, 6, 7}, {0, 0, 1}, 1};
+  return r;
+}
+
+}  // namespace
+
+const Reference& reference(CellType type) {
+  // Function-local: usable from other translation units' static initialisers.
+  static const Reference point = makePoint(), line2 = makeLine2(), tri3 = makeTri3(), quad4 = makeQuad4(),
+                         hex8 = makeHex8();
+  switch (type) {
+    case CellType::Point: return point;
+    case CellType::Line2: return line2;
+    case CellType::Tri3: return tri3;
+    case CellType::Quad4: return quad4;
+    case CellType::Hex8: return hex8;
+  }
+  throw std::logic_error("cells: unknown cell type");
+}
+
+std::optional<CellType> fromName(std::string_view name) {
+  for (CellType t : {CellType::Point, CellType::Line2, CellType::Tri3, CellType::Quad4, CellType::Hex8})
+    if (reference(t).name == name) return t;
+  return std::nullopt;
+}
+
+CellType parseName(std::string_view name, const std::string& what) {
+  if (auto t = fromName(name)) return *t;
+  throw std::runtime_error(what + ": unknown cell type '" + std::string(name) +
+                           "' (known: \"\" for points only, line2, tri3, quad4, hex8)");
+}
+
+void shape(CellType type, const double xi[3], double N[kMaxNodes], double dN[kMaxNodes][3]) {
+  const Reference& r = reference(type);
+  switch (type) {
+    case CellType::Point:
+      N[0] = 1;
+      return;
+    case CellType::Line2:
+      for (int a = 0; a < 2; ++a) {
+        N[a] = (1 + r.xi[a][0] * xi[0]) / 2;
+        dN[a][0] = r.xi[a][0] / 2;
+      }
+      return;
+    case CellType::Tri3:
+      N[0] = 1 - xi[0] - xi[1];
+      N[1] = xi[0];
+      N[2] = xi[1];
+      dN[0][0] = -1, dN[0][1] = -1;
+      dN[1][0] = 1, dN[1][1] = 0;
+      dN[2][0] = 0, dN[2][1] = 1;
+      return;
+    case CellType::Quad4:
+      for (int a = 0; a < 4; ++a) {
+        const double s = r.xi[a][0], t = r.xi[a][1];
+        const double p = 1 + s * xi[0], q = 1 + t * xi[1];
+        N[a] = p * q / 4;
+        dN[a][0] = s * q / 4;
+        dN[a][1] = p * t / 4;
+      }
+      return;
+    case CellType::Hex8:
+      for (int a = 0; a < 8; ++a) {
+        const double s = r.xi[a][0], t = r.xi[a][1], u = r.xi[a][2];
+        const double p = 1 + s * xi[0], q = 1 + t * xi[1], w = 1 + u * xi[2];
+        N[a] = p * q * w / 8;
+        dN[a][0] = s * q * w / 8;
+        dN[a][1] = p * t * w / 8;
+        dN[a][2] = p * q * u / 8;
+      }
+      return;
+  }
+}
+
+void shape(CellType type, const double xi[3], double N[kMaxNodes]) {
+  double dN[kMaxNodes][3];
+  shape(type, xi, N, dN);
+}
+
+}  // namespace floe::cells
