@@ -20,7 +20,9 @@ namespace floe::fem {
 
 enum class ElementType { Hex8, Quad4 };
 // The reference cell of an element type.
-inline cells::CellType cellType(ElementType t) { return t == ElementType::Hex8 ? cells::CellType::Hex8 : cells::CellType::Quad4; }
+inline cells::CellType cellType(ElementType t) {
+  return t == ElementType::Hex8 ? cells::CellType::Hex8 : cells::CellType::Quad4;
+}
 enum class Formulation { Incompatible, Full };
 
 struct Material {
