@@ -36,12 +36,27 @@ class SendBuffer {
 };
 
 // One outgoing data block: a name and shape, and either a SendBuffer (zero-copy) or a view
-// (copied into the frame).
+// (copied into the frame) of doubles, or (integers()) a view of 64-bit integers.
 struct OutBlock {
+  OutBlock() = default;
+  OutBlock(std::string name_, std::uint32_t components_, SendBuffer* buffer_, std::span<const double> view_ = {})
+      : name(std::move(name_)), components(components_), buffer(buffer_), view(view_) {}
+  static OutBlock integers(std::string name, std::uint32_t components, std::span<const std::int64_t> values) {
+    OutBlock b(std::move(name), components, nullptr);
+    b.ints = values;
+    b.dtype = wire::Dtype::Int64;
+    return b;
+  }
+
   std::string name;
   std::uint32_t components = 1;
   SendBuffer* buffer = nullptr;
   std::span<const double> view;
+  std::span<const std::int64_t> ints;
+  wire::Dtype dtype = wire::Dtype::Float64;
+  std::size_t values() const {
+    return buffer ? buffer->size() : dtype == wire::Dtype::Int64 ? ints.size() : view.size();
+  }
 };
 
 struct InMessage {
@@ -49,9 +64,12 @@ struct InMessage {
   wire::Header header;
   std::vector<zmq::message_t> frames;  // data frames, one per header block
   // Block i as doubles. ZeroMQ may hand over frames at any byte offset: a misaligned frame
-  // is copied once into an aligned buffer.
+  // is copied once into an aligned buffer. Throws wire::WireError if block i is not Float64.
   std::span<const double> block(std::size_t i) const;
+  // Block i as 64-bit integers (aligned like block()). Throws wire::WireError if it is not Int64.
+  std::span<const std::int64_t> integers(std::size_t i) const;
   mutable std::vector<std::vector<double>> aligned;
+  mutable std::vector<std::vector<std::int64_t>> aligned_ints;
   // Index of the named block, or -1.
   int find(const std::string& name) const;
 };

@@ -1,9 +1,10 @@
 // The wire format between the orchestrator and the modules (see interfaces/SCHEMA.md).
 //
 // A message is a ZeroMQ multipart message: frame 0 is a small binary header (type, step,
-// time, names and the shape of every data block), then one frame of raw little-endian
-// doubles per data block. decode() checks everything (magic, protocol version, type, frame
-// count and sizes) and throws floe::wire::WireError with a clear message, never crashes.
+// time, names and the shape and element type of every data block), then one frame of raw
+// little-endian values per data block: doubles, or 64-bit integers (cell connectivity).
+// decode() checks everything (magic, protocol version, type, element types, frame count and
+// sizes) and throws floe::wire::WireError with a clear message, never crashes.
 #pragma once
 
 #include <bit>
@@ -17,7 +18,9 @@ namespace floe::wire {
 
 static_assert(std::endian::native == std::endian::little, "floe's wire format is little-endian");
 
-constexpr std::uint16_t kProtocolVersion = 1;
+// 2: a data block carries its element type (Float64 or Int64); cells travel as Int64.
+// 1: every data block was doubles.
+constexpr std::uint16_t kProtocolVersion = 2;
 constexpr char kMagic[4] = {'F', 'L', 'O', 'E'};
 constexpr std::uint16_t kReplyBit = 0x80;
 
@@ -26,7 +29,7 @@ enum class Type : std::uint16_t {
   Describe = 2,     // reply text: the Description as YAML
   Configure = 3,    // name: key prefix ("modules.pd"), text: the module's section as YAML
   Setup = 4,        // reply dt: the module's stable time step
-  GetMesh = 5,      // name: mesh; reply blocks "points" (n x 3) and "cells" (m x k), text: cell type
+  GetMesh = 5,      // name: mesh; reply blocks "points" (n x 3) and "cells" (m x k, Int64), text: cell type
   Initialize = 6,   // dt: the common time step; reply like Step (step-0 outputs)
   Step = 7,         // blocks: input fields "mesh.field" and "global" (names in text); reply:
                     // output fields and "scalars" (names in text, one per line)
@@ -34,18 +37,24 @@ enum class Type : std::uint16_t {
   Finalize = 9,     // reply block "results" (names in text)
   Checkpoint = 10,  // name: file path
   Restore = 11,     // name: file path
-  SetMesh = 12,     // name: an adopted mesh, text: cell type; blocks "points", "cells"
+  SetMesh = 12,     // name: an adopted mesh, text: cell type; blocks "points", "cells" (Int64)
   Error = 127,      // text: message, name: key path of a configuration error (may be empty)
 };
 
 const char* typeName(std::uint16_t type);
 inline std::uint16_t replyOf(Type t) { return static_cast<std::uint16_t>(t) | kReplyBit; }
 
+// The element type of a data block; both are 8 bytes.
+enum class Dtype : std::uint8_t { Float64 = 0, Int64 = 1 };
+const char* dtypeName(Dtype d);
+
 struct Block {
   std::string name;
   std::uint32_t components = 1;
   std::uint64_t count = 0;
+  Dtype dtype = Dtype::Float64;
   std::size_t values() const { return static_cast<std::size_t>(components) * count; }
+  std::size_t bytes() const { return values() * 8; }
 };
 
 struct Header {
@@ -68,7 +77,8 @@ class WireError : public std::runtime_error {
 // Serialises a header into `out` (reused: no allocation once it is large enough).
 void encodeHeader(const Header& header, std::string& out);
 // Parses and checks a header frame. Throws WireError on anything malformed, including a
-// protocol version other than kProtocolVersion (named in the message).
+// protocol version other than kProtocolVersion (both versions named in the message; the
+// version sits at the same place in every version, so an old peer is recognised as such).
 Header decodeHeader(const void* data, std::size_t size);
 // Checks that data frames match the header's blocks (count and byte sizes).
 void checkFrames(const Header& header, std::span<const std::size_t> frame_sizes);

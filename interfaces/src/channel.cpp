@@ -22,7 +22,29 @@ void SendBuffer::waitIdle() const {
   while (in_flight_->load() != 0) std::this_thread::yield();
 }
 
+namespace {
+void checkDtype(const wire::Header& h, std::size_t i, wire::Dtype want) {
+  const wire::Block& b = h.blocks.at(i);
+  if (b.dtype != want)
+    throw wire::WireError(std::string("wire: ") + wire::typeName(h.type) + " block '" + b.name + "' holds " +
+                          wire::dtypeName(b.dtype) + " values, expected " + wire::dtypeName(want));
+}
+}  // namespace
+
+std::span<const std::int64_t> InMessage::integers(std::size_t i) const {
+  checkDtype(header, i, wire::Dtype::Int64);
+  const zmq::message_t& f = frames.at(i);
+  std::size_t n = f.size() / sizeof(std::int64_t);
+  if (reinterpret_cast<std::uintptr_t>(f.data()) % alignof(std::int64_t) == 0)
+    return {static_cast<const std::int64_t*>(f.data()), n};
+  if (aligned_ints.size() < frames.size()) aligned_ints.resize(frames.size());
+  aligned_ints[i].resize(n);
+  std::memcpy(aligned_ints[i].data(), f.data(), f.size());
+  return aligned_ints[i];
+}
+
 std::span<const double> InMessage::block(std::size_t i) const {
+  checkDtype(header, i, wire::Dtype::Float64);
   const zmq::message_t& f = frames.at(i);
   std::size_t n = f.size() / sizeof(double);
   if (reinterpret_cast<std::uintptr_t>(f.data()) % alignof(double) == 0)
@@ -43,10 +65,10 @@ void sendMessage(zmq::socket_t& socket, wire::Header& header, std::span<OutBlock
                  std::string* scratch) {
   header.blocks.resize(blocks.size());
   for (std::size_t i = 0; i < blocks.size(); ++i) {
-    std::size_t n = blocks[i].buffer ? blocks[i].buffer->size() : blocks[i].view.size();
     header.blocks[i].name = blocks[i].name;
     header.blocks[i].components = blocks[i].components;
-    header.blocks[i].count = n / blocks[i].components;
+    header.blocks[i].count = blocks[i].values() / blocks[i].components;
+    header.blocks[i].dtype = blocks[i].buffer ? wire::Dtype::Float64 : blocks[i].dtype;
   }
   std::string local;
   std::string& h = scratch ? *scratch : local;
@@ -57,6 +79,10 @@ void sendMessage(zmq::socket_t& socket, wire::Header& header, std::span<OutBlock
     auto flags = i + 1 < blocks.size() ? zmq::send_flags::sndmore : zmq::send_flags::none;
     if (blocks[i].buffer) {
       socket.send(blocks[i].buffer->frame(), flags);
+    } else if (blocks[i].dtype == wire::Dtype::Int64) {
+      zmq::message_t m(blocks[i].ints.size() * sizeof(std::int64_t));
+      if (!blocks[i].ints.empty()) std::memcpy(m.data(), blocks[i].ints.data(), m.size());
+      socket.send(m, flags);
     } else {
       zmq::message_t m(blocks[i].view.size() * sizeof(double));
       if (!blocks[i].view.empty()) std::memcpy(m.data(), blocks[i].view.data(), m.size());

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "floe/cells.hpp"
 #include "floe/channel.hpp"
 #include "floe/wire.hpp"
 
@@ -137,10 +138,16 @@ class Runner {
         CouplingMesh m;
         m.cell_type = in.text;
         if (in.blocks.size() != 2) throw std::runtime_error("SET_MESH needs blocks points and cells");
+        const int k = cells::nodeCount(cells::parseName(m.cell_type, "SET_MESH " + in.name));
+        if (in.blocks[1].components != static_cast<std::uint32_t>(k))
+          throw std::runtime_error("SET_MESH " + in.name + ": cells block has " +
+                                   std::to_string(in.blocks[1].components) + " nodes per cell, a " +
+                                   (m.cell_type.empty() ? std::string("point") : m.cell_type) + " has " +
+                                   std::to_string(k));
         auto p = msg.block(0);
         m.points.assign(p.begin(), p.end());
-        if (!m.cell_type.empty())
-          for (double v : msg.block(1)) m.cells.push_back(static_cast<std::int64_t>(v));
+        auto c = msg.integers(1);
+        if (!m.cell_type.empty()) m.cells.assign(c.begin(), c.end());
         module_.adoptMesh(in.name, m);
         meshes_[in.name] = module_.couplingMesh(in.name);
         for (auto& w : written_)
@@ -152,12 +159,15 @@ class Runner {
         auto it = meshes_.find(in.name);
         if (it == meshes_.end()) throw std::runtime_error("no coupling mesh named '" + in.name + "'");
         const CouplingMesh& m = it->second;
-        cells_.assign(m.cells.begin(), m.cells.end());
-        int k = m.cell_type == "hex8" ? 8 : m.cell_type == "quad4" ? 4 : m.cell_type == "tri3" ? 3 : 1;
+        const int k = cells::nodeCount(cells::parseName(m.cell_type, "coupling mesh '" + in.name + "'"));
+        if (m.cells.size() % static_cast<std::size_t>(k) != 0)
+          throw std::runtime_error("coupling mesh '" + in.name + "': " + std::to_string(m.cells.size()) +
+                                   " cell node indices, not a multiple of " + std::to_string(k) + " (" +
+                                   m.cell_type + ")");
         Header h;
         h.text = m.cell_type;
         OutBlock blocks[2] = {{"points", 3, nullptr, m.points},
-                              {"cells", static_cast<std::uint32_t>(k), nullptr, cells_}};
+                              OutBlock::integers("cells", static_cast<std::uint32_t>(k), m.cells)};
         reply(type, h, blocks);
         return true;
       }
@@ -171,7 +181,6 @@ class Runner {
           w->buffer.resize(w->needed ? w->points * w->components : 0);
         }
         meshes_.clear();
-        cells_.clear();
         module_.initialize(in.dt);
         replyStep(type, 0, 0.0);
         return true;
@@ -261,7 +270,6 @@ class Runner {
   zmq::socket_t* socket_ = nullptr;
   std::string scratch_;
   std::map<std::string, CouplingMesh> meshes_;
-  std::vector<double> cells_;
   std::vector<std::unique_ptr<WrittenField>> written_;
   std::vector<OutBlock> blocks_;
   Scalars scalars_;

@@ -63,6 +63,14 @@ bool knownType(std::uint16_t t) {
 
 }  // namespace
 
+const char* dtypeName(Dtype d) {
+  switch (d) {
+    case Dtype::Float64: return "float64";
+    case Dtype::Int64: return "int64";
+  }
+  return "unknown";
+}
+
 const char* typeName(std::uint16_t type) {
   switch (static_cast<Type>(type & static_cast<std::uint16_t>(~kReplyBit))) {
     case Type::Hello: return "HELLO";
@@ -99,6 +107,7 @@ void encodeHeader(const Header& h, std::string& out) {
     putString(out, b.name, kMaxName, "block name");
     put<std::uint32_t>(out, b.components);
     put<std::uint64_t>(out, b.count);
+    put<std::uint8_t>(out, static_cast<std::uint8_t>(b.dtype));
   }
 }
 
@@ -111,7 +120,9 @@ Header decodeHeader(const void* data, std::size_t size) {
   h.version = r.get<std::uint16_t>("version");
   if (h.version != kProtocolVersion)
     throw WireError("wire: protocol version " + std::to_string(h.version) + " received, this build speaks " +
-                    std::to_string(kProtocolVersion));
+                    std::to_string(kProtocolVersion) + " (the peer was built from " +
+                    (h.version < kProtocolVersion ? "an older" : "a newer") +
+                    " floe: rebuild it from the same sources as this one)");
   h.type = r.get<std::uint16_t>("type");
   if (!knownType(h.type)) throw WireError("wire: unknown message type " + std::to_string(h.type));
   h.step = r.get<std::uint64_t>("step");
@@ -127,6 +138,10 @@ Header decodeHeader(const void* data, std::size_t size) {
     b.name = r.string(kMaxName, "block name");
     b.components = r.get<std::uint32_t>("block components");
     b.count = r.get<std::uint64_t>("block count");
+    const auto dtype = r.get<std::uint8_t>("block element type");
+    if (dtype > static_cast<std::uint8_t>(Dtype::Int64))
+      throw WireError("wire: corrupt header: block '" + b.name + "' element type " + std::to_string(dtype));
+    b.dtype = static_cast<Dtype>(dtype);
     if (b.components == 0 || b.components > 1024 || b.count > (std::uint64_t(1) << 40))
       throw WireError("wire: corrupt header: block '" + b.name + "' shape " + std::to_string(b.count) + " x " +
                       std::to_string(b.components));
@@ -140,7 +155,7 @@ void checkFrames(const Header& h, std::span<const std::size_t> frame_sizes) {
     throw WireError(std::string("wire: ") + typeName(h.type) + " message declares " + std::to_string(h.blocks.size()) +
                     " data blocks but carries " + std::to_string(frame_sizes.size()) + " data frames");
   for (std::size_t i = 0; i < frame_sizes.size(); ++i) {
-    std::size_t expect = h.blocks[i].values() * sizeof(double);
+    std::size_t expect = h.blocks[i].bytes();
     if (frame_sizes[i] != expect)
       throw WireError("wire: data frame '" + h.blocks[i].name + "' has " + std::to_string(frame_sizes[i]) +
                       " bytes, header says " + std::to_string(expect));

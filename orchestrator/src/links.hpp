@@ -48,7 +48,12 @@ struct Link {
   // --record: the mesh calls made before INITIALIZE ("get M" / "set M" lines) and the meshes
   // handed over by SET_MESH, in order.
   std::string mesh_calls, needed;
-  struct SetMesh { std::string name; std::vector<double> points, cells; std::string cell_type; };
+  struct SetMesh {
+    std::string name;
+    std::vector<double> points;
+    std::vector<std::int64_t> cells;
+    std::string cell_type;
+  };
   std::vector<SetMesh> set_meshes;
 
   std::string label() const {

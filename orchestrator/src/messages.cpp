@@ -1,18 +1,20 @@
 #include "messages.hpp"
 
+#include "floe/cells.hpp"
+
 namespace floe::orch {
 
 std::uint32_t cellBlockComponents(const std::string& cell_type) {
-  int k = cell_type == "hex8" ? 8 : cell_type == "quad4" ? 4 : cell_type == "tri3" ? 3 : 1;
-  return static_cast<std::uint32_t>(k);
+  return static_cast<std::uint32_t>(cells::nodeCount(cells::parseName(cell_type, "SET_MESH")));
 }
 
 SetMeshMessage setMeshMessage(const std::string& mesh, std::span<const double> points,
-                              std::span<const double> cells, const std::string& cell_type) {
+                              std::span<const std::int64_t> cells, const std::string& cell_type) {
   SetMeshMessage m;
   m.header.name = mesh;
   m.header.text = cell_type;
-  m.blocks = {OutBlock{"points", 3, nullptr, points}, OutBlock{"cells", cellBlockComponents(cell_type), nullptr, cells}};
+  m.blocks = {OutBlock{"points", 3, nullptr, points},
+              OutBlock::integers("cells", cellBlockComponents(cell_type), cells)};
   return m;
 }
 

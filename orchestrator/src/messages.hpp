@@ -12,17 +12,18 @@
 
 namespace floe::orch {
 
-// The components of the cells block of a mesh of `cell_type` (nodes per cell; 1 for none).
+// The components of the cells block of a mesh of `cell_type` (nodes per cell of floe/cells.hpp;
+// 1 for points only). Throws std::runtime_error for an unknown cell type.
 std::uint32_t cellBlockComponents(const std::string& cell_type);
 
-// SET_MESH: the points and cells handed to the adopted mesh `mesh` of a module. The blocks
-// view `points` and `cells`, which must outlive the message.
+// SET_MESH: the points and cells handed to the adopted mesh `mesh` of a module; the cells go
+// as 64-bit integers. The blocks view `points` and `cells`, which must outlive the message.
 struct SetMeshMessage {
   wire::Header header;
   std::array<OutBlock, 2> blocks;
 };
 SetMeshMessage setMeshMessage(const std::string& mesh, std::span<const double> points,
-                              std::span<const double> cells, const std::string& cell_type);
+                              std::span<const std::int64_t> cells, const std::string& cell_type);
 
 // GET_MESH: asks a module for its mesh `mesh`.
 wire::Header getMeshHeader(const std::string& mesh);

@@ -137,11 +137,10 @@ void Plan::fetchMeshes() {
 
 void Plan::handOver(Exchange& ex) {
   const MeshData& src = ex.src->meshes.at(ex.spec.from.meshKey());
-  std::vector<double> cells(src.cells.begin(), src.cells.end());
-  SetMeshMessage m = setMeshMessage(ex.spec.to.mesh, src.points, cells, src.cell_type);
+  SetMeshMessage m = setMeshMessage(ex.spec.to.mesh, src.points, src.cells, src.cell_type);
   links_.ask(*ex.dst, Type::SetMesh, m.header, m.blocks);
   ex.dst->mesh_calls += "set " + ex.spec.to.mesh + "\n";
-  ex.dst->set_meshes.push_back({ex.spec.to.mesh, src.points, cells, src.cell_type});
+  ex.dst->set_meshes.push_back({ex.spec.to.mesh, src.points, src.cells, src.cell_type});
   std::vector<Link*> one{ex.dst};
   links_.await(one, scene_.timeout_s, [](Link&, InMessage&&) {});
 }
@@ -158,9 +157,20 @@ void Plan::fetch(const MeshSet& wanted, bool adopted_ones) {
       auto p = m.block(0);
       d.points.assign(p.begin(), p.end());
       d.cell_type = m.header.text;
-      auto c = m.block(1);
-      if (!d.cell_type.empty())
-        for (double v : c) d.cells.push_back(static_cast<std::int64_t>(v));
+      if (m.header.blocks.size() != 2)
+        throw RunError(link.label() + ": GET_MESH " + mesh + " reply needs blocks points and cells");
+      int k = 0;
+      try {
+        k = d.nodesPerCell();
+      } catch (const std::runtime_error& e) {
+        throw RunError(link.label() + " sent " + e.what());
+      }
+      if (m.header.blocks[1].components != static_cast<std::uint32_t>(k))
+        throw RunError(link.label() + ": mesh " + mesh + ": cells block has " +
+                       std::to_string(m.header.blocks[1].components) + " nodes per cell, a " +
+                       (d.cell_type.empty() ? std::string("point") : d.cell_type) + " has " + std::to_string(k));
+      auto c = m.integers(1);
+      if (!d.cell_type.empty()) d.cells.assign(c.begin(), c.end());
       link.meshes[d.name] = std::move(d);
     });
   }

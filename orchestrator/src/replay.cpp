@@ -131,7 +131,8 @@ void Replay::meshCalls() {
   for (const std::string& line : lines(tr_.text(inst_, "setup"))) {
     std::string verb = line.substr(0, 3), mesh = line.size() > 4 ? line.substr(4) : "";
     if (verb == "set") {
-      std::vector<double> points, cells;
+      std::vector<double> points;
+      std::vector<std::int64_t> cells;
       std::string cell_type;
       tr_.mesh(inst_, mesh, points, cells, cell_type);
       SetMeshMessage m = setMeshMessage(mesh, points, cells, cell_type);

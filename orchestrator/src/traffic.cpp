@@ -102,18 +102,20 @@ void TrafficWriter::setText(const std::string& instance, const std::string& key,
 }
 
 void TrafficWriter::setMesh(const std::string& instance, const std::string& mesh, std::span<const double> points,
-                            std::span<const double> cells, const std::string& cell_type) {
+                            std::span<const std::int64_t> cells, const std::string& cell_type) {
   std::string base = "/" + instance + "/mesh/" + mesh;
   hid_t g = group(static_cast<hid_t>(file_), base);
   attrText(g, "cell_type", cell_type);
-  for (auto [name, v] : {std::pair{"points", points}, std::pair{"cells", cells}}) {
-    hsize_t dims[1] = {v.size()};
+  auto write = [&](const char* name, hid_t type, std::size_t n, const void* data) {
+    hsize_t dims[1] = {n};
     hid_t space = H5Screate_simple(1, dims, nullptr);
-    hid_t d = H5Dcreate2(g, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    if (!v.empty()) H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    hid_t d = H5Dcreate2(g, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (n) H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
     H5Dclose(d);
     H5Sclose(space);
-  }
+  };
+  write("points", H5T_NATIVE_DOUBLE, points.size(), points.data());
+  write("cells", H5T_NATIVE_INT64, cells.size(), cells.data());
   H5Gclose(g);
 }
 
@@ -249,19 +251,31 @@ std::vector<double> TrafficReader::row(const std::string& instance, const std::s
 }
 
 void TrafficReader::mesh(const std::string& instance, const std::string& mesh, std::vector<double>& points,
-                         std::vector<double>& cells, std::string& cell_type) const {
+                         std::vector<std::int64_t>& cells, std::string& cell_type) const {
   std::string base = "/" + instance + "/mesh/" + mesh;
   hid_t g = H5Gopen2(static_cast<hid_t>(file_), base.c_str(), H5P_DEFAULT);
   if (g < 0) throw std::runtime_error(path_ + ": no mesh " + base);
   cell_type = readAttrText(g, "cell_type");
-  for (auto [name, v] : {std::pair{"points", &points}, std::pair{"cells", &cells}}) {
+  // HDF5 converts on reading: the cells of a recording made before protocol version 2 are
+  // doubles (integers exactly, below 2^53) and are read as int64 all the same.
+  auto read = [&](const char* name, hid_t type, auto& v) {
     hid_t d = H5Dopen2(g, name, H5P_DEFAULT);
+    if (d < 0) {
+      H5Gclose(g);
+      throw std::runtime_error(path_ + ": no " + base + "/" + name);
+    }
     hid_t s = H5Dget_space(d);
-    v->resize(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s)));
-    if (!v->empty()) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v->data());
+    v.resize(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s)));
+    herr_t rc = v.empty() ? 0 : H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
     H5Sclose(s);
     H5Dclose(d);
-  }
+    if (rc < 0) {
+      H5Gclose(g);
+      throw std::runtime_error(path_ + ": cannot read " + base + "/" + name);
+    }
+  };
+  read("points", H5T_NATIVE_DOUBLE, points);
+  read("cells", H5T_NATIVE_INT64, cells);
   H5Gclose(g);
 }
 

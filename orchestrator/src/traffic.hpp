@@ -5,7 +5,9 @@
 //                                 global_text (names of the global sums), setup (mesh calls)
 //   /<instance>/in/<block>        [step, values]   inputs of step n (STEP message blocks)
 //   /<instance>/out/<block>       [row, values]    row 0: the INITIALIZE reply, row n+1: step n
-//   /<instance>/mesh/<mesh>/...   points, cells, cell_type of a mesh handed over by SET_MESH
+//   /<instance>/mesh/<mesh>/...   points, cells (int64; doubles in recordings made before
+//                                 protocol version 2, still read), cell_type of a mesh handed over
+//                                 by SET_MESH
 // Root attributes: scene, dt, steps (the steps recorded).
 #pragma once
 
@@ -27,7 +29,7 @@ class TrafficWriter {
   bool isOpen() const { return file_ >= 0; }
   void setText(const std::string& instance, const std::string& key, const std::string& text);
   void setMesh(const std::string& instance, const std::string& mesh, std::span<const double> points,
-               std::span<const double> cells, const std::string& cell_type);
+               std::span<const std::int64_t> cells, const std::string& cell_type);
   // Appends row `row` of /<instance>/<dir>/<block> (rows must come in order 0, 1, ...).
   void append(const std::string& instance, const std::string& dir, const std::string& block, int components,
               std::span<const double> values, std::uint64_t row);
@@ -61,7 +63,7 @@ class TrafficReader {
   std::vector<double> row(const std::string& instance, const std::string& dir, const std::string& block,
                           std::uint64_t row) const;
   void mesh(const std::string& instance, const std::string& mesh, std::vector<double>& points,
-            std::vector<double>& cells, std::string& cell_type) const;
+            std::vector<std::int64_t>& cells, std::string& cell_type) const;
 
  private:
   long long file_ = -1;

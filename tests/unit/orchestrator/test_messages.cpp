@@ -1,5 +1,6 @@
 // The requests built once for the coupled run and for floe replay (orchestrator/src/messages.hpp):
-// SET_MESH carries the points (3 components) and the cells (one component per node of the cell).
+// SET_MESH carries the points (3 components, doubles) and the cells (one component per node of
+// the cell, 64-bit integers).
 #include <catch2/catch.hpp>
 
 #include <vector>
@@ -15,11 +16,12 @@ TEST_CASE("the cells block of SET_MESH has one component per node of the cell", 
   CHECK(cellBlockComponents("quad4") == 4);
   CHECK(cellBlockComponents("tri3") == 3);
   CHECK(cellBlockComponents("") == 1);
+  CHECK_THROWS_WITH(cellBlockComponents("tet4"), Catch::Contains("unknown cell type 'tet4'"));
 }
 
 TEST_CASE("SET_MESH names the mesh and the cell type and views the given arrays", "[messages]") {
   std::vector<double> points = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
-  std::vector<double> cells = {0, 1, 2, 3};
+  std::vector<std::int64_t> cells = {0, 1, 2, 3};
   SetMeshMessage m = setMeshMessage("surface", points, cells, "quad4");
   CHECK(m.header.name == "surface");
   CHECK(m.header.text == "quad4");
@@ -27,12 +29,15 @@ TEST_CASE("SET_MESH names the mesh and the cell type and views the given arrays"
   CHECK(m.blocks[0].name == "points");
   CHECK(m.blocks[0].components == 3);
   CHECK(m.blocks[0].buffer == nullptr);
+  CHECK(m.blocks[0].dtype == floe::wire::Dtype::Float64);
   CHECK(m.blocks[0].view.data() == points.data());
   CHECK(m.blocks[0].view.size() == points.size());
   CHECK(m.blocks[1].name == "cells");
   CHECK(m.blocks[1].components == 4);
-  CHECK(m.blocks[1].view.data() == cells.data());
-  CHECK(m.blocks[1].view.size() == cells.size());
+  CHECK(m.blocks[1].dtype == floe::wire::Dtype::Int64);
+  CHECK(m.blocks[1].ints.data() == cells.data());
+  CHECK(m.blocks[1].ints.size() == cells.size());
+  CHECK(m.blocks[1].values() == cells.size());
 }
 
 TEST_CASE("STEP n starts at t = n dt and names the global sums", "[messages]") {
