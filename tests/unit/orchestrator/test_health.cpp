@@ -122,7 +122,8 @@ TEST_CASE("a module started for another scene, or speaking another protocol, is 
                       "this run is scene 'oscillators'") != std::string::npos);
   CHECK(r.output.find("rc=1") != std::string::npos);
 
-  // A peer speaking another protocol version: a raw DEALER sending a version-2 HELLO.
+  // A peer speaking the old protocol version 1 (every block doubles, the cells too): a raw
+  // DEALER sending a version-1 HELLO, as a module built before version 2 does.
   std::string log = dir + "/floe2.log";
   sh("(" + base + " > " + log + " 2>&1 &)");
   zmq::context_t ctx(1);
@@ -131,7 +132,7 @@ TEST_CASE("a module started for another scene, or speaking another protocol, is 
   dealer.set(zmq::sockopt::linger, 0);
   dealer.connect(ep);
   floe::wire::Header h;
-  h.version = 2;
+  h.version = 1;
   h.type = static_cast<std::uint16_t>(floe::wire::Type::Hello);
   h.text = "oscillator\noscillators";
   std::string bytes;
@@ -144,6 +145,8 @@ TEST_CASE("a module started for another scene, or speaking another protocol, is 
     out = readFile(log);
   }
   INFO(out);
-  CHECK(out.find("module 'right' (floe-oscillator) was refused at HELLO: wire: protocol version 2 received, this "
-                 "build speaks 1") != std::string::npos);
+  CHECK(floe::wire::kProtocolVersion == 2);
+  CHECK(out.find("module 'right' (floe-oscillator) was refused at HELLO: wire: protocol version 1 received, this "
+                 "build speaks 2 (the peer was built from an older floe: rebuild it from the same sources as this "
+                 "one)") != std::string::npos);
 }

@@ -1,4 +1,5 @@
-// The wire format: every message type round-trips; malformed input gives a clear WireError.
+// The wire format: every message type round-trips; malformed input gives a clear WireError;
+// integer blocks (cells) come back exactly; a peer of the old protocol version 1 is refused.
 #include <catch2/catch.hpp>
 
 #include <cstring>
@@ -18,7 +19,7 @@ Header sample(std::uint16_t type) {
   h.aux = (1ULL << 63) | 7;
   h.name = "modules.pd";
   h.text = "line one\nline two: \xc3\xa9\n";
-  h.blocks = {{"embedded.displacement", 3, 1000}, {"scalars", 1, 4}};
+  h.blocks = {{"embedded.displacement", 3, 1000}, {"scalars", 1, 4}, {"cells", 8, 5, Dtype::Int64}};
   return h;
 }
 }  // namespace
@@ -41,11 +42,16 @@ TEST_CASE("every message type round-trips through encode/decode", "[wire]") {
       CHECK(r.aux == h.aux);
       CHECK(r.name == h.name);
       CHECK(r.text == h.text);
-      REQUIRE(r.blocks.size() == 2);
+      REQUIRE(r.blocks.size() == 3);
       CHECK(r.blocks[0].name == "embedded.displacement");
       CHECK(r.blocks[0].components == 3);
       CHECK(r.blocks[0].count == 1000);
-      std::size_t sizes[] = {3000 * 8, 4 * 8};
+      CHECK(r.blocks[0].dtype == Dtype::Float64);
+      CHECK(r.blocks[2].name == "cells");
+      CHECK(r.blocks[2].components == 8);
+      CHECK(r.blocks[2].count == 5);
+      CHECK(r.blocks[2].dtype == Dtype::Int64);
+      std::size_t sizes[] = {3000 * 8, 4 * 8, 40 * 8};
       CHECK_NOTHROW(checkFrames(r, sizes));
     }
   }
@@ -76,7 +82,9 @@ TEST_CASE("wrong magic, protocol version and unknown types are refused", "[wire]
   Header h = sample(static_cast<std::uint16_t>(Type::Hello));
   h.version = kProtocolVersion + 1;
   encodeHeader(h, bad);
-  CHECK_THROWS_WITH(decodeHeader(bad.data(), bad.size()), Catch::Contains("protocol version 2"));
+  CHECK_THROWS_WITH(decodeHeader(bad.data(), bad.size()),
+                    Catch::Contains("protocol version " + std::to_string(kProtocolVersion + 1) + " received") &&
+                        Catch::Contains("built from a newer floe"));
   h = sample(99);
   encodeHeader(h, bad);
   CHECK_THROWS_WITH(decodeHeader(bad.data(), bad.size()), Catch::Contains("unknown message type 99"));
@@ -112,8 +120,8 @@ TEST_CASE("corrupt lengths and shapes are refused, random bytes never crash", "[
 TEST_CASE("data frames must match the header", "[wire]") {
   Header h = sample(static_cast<std::uint16_t>(Type::Step));
   std::size_t wrong_count[] = {3000 * 8};
-  CHECK_THROWS_WITH(checkFrames(h, wrong_count), Catch::Contains("declares 2 data blocks but carries 1"));
-  std::size_t wrong_size[] = {3000 * 8 - 1, 32};
+  CHECK_THROWS_WITH(checkFrames(h, wrong_count), Catch::Contains("declares 3 data blocks but carries 1"));
+  std::size_t wrong_size[] = {3000 * 8 - 1, 32, 320};
   CHECK_THROWS_WITH(checkFrames(h, wrong_size), Catch::Contains("embedded.displacement"));
 }
 
@@ -152,4 +160,64 @@ TEST_CASE("a message goes over ZeroMQ and comes back intact, zero-copy buffers i
   } catch (const floe::PeerWireError& e) {
     CHECK(e.peer() == "pd");
   }
+}
+
+TEST_CASE("an integer block (cells) round-trips exactly, and is never read as doubles", "[wire]") {
+  zmq::context_t ctx(1);
+  zmq::socket_t router(ctx, zmq::socket_type::router), dealer(ctx, zmq::socket_type::dealer);
+  router.bind("inproc://ints");
+  dealer.set(zmq::sockopt::routing_id, "hull");
+  dealer.connect("inproc://ints");
+  // Values a double cannot hold (above 2^53) and a negative one: only an integer block keeps them.
+  const std::vector<std::int64_t> cells = {0, 1, 2, (std::int64_t(1) << 53) + 1, -5, std::int64_t(1) << 62};
+  const std::vector<double> points = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  floe::OutBlock blocks[2] = {{"points", 3, nullptr, points}, floe::OutBlock::integers("cells", 3, cells)};
+  Header h;
+  h.type = replyOf(Type::GetMesh);
+  h.text = "tri3";
+  floe::sendMessage(dealer, h, blocks);
+  auto m = floe::receiveMessage(router, true, 2000);
+  REQUIRE(m);
+  REQUIRE(m->header.blocks.size() == 2);
+  CHECK(m->header.blocks[0].dtype == Dtype::Float64);
+  CHECK(m->header.blocks[1].dtype == Dtype::Int64);
+  CHECK(m->header.blocks[1].components == 3);
+  CHECK(m->header.blocks[1].count == 2);
+  auto c = m->integers(1);
+  REQUIRE(c.size() == cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) CHECK(c[i] == cells[i]);
+  auto p = m->block(0);
+  REQUIRE(p.size() == points.size());
+  CHECK(p[7] == 1.0);
+  // Asking for the other element type is an error naming the block.
+  CHECK_THROWS_WITH(m->block(1), Catch::Contains("'cells' holds int64 values, expected float64"));
+  CHECK_THROWS_WITH(m->integers(0), Catch::Contains("'points' holds float64 values, expected int64"));
+  // An unknown element type in the header is refused.
+  Header bad = sample(static_cast<std::uint16_t>(Type::Step));
+  std::string bytes;
+  encodeHeader(bad, bytes);
+  bytes.back() = 7;  // the last block's element type
+  CHECK_THROWS_WITH(decodeHeader(bytes.data(), bytes.size()), Catch::Contains("block 'cells' element type 7"));
+}
+
+TEST_CASE("a header of protocol version 1 (an old module) is refused naming both versions", "[wire]") {
+  // Version 1's layout, written out here as an old module wrote it: the same fields, and per
+  // block name, components and count but no element type.
+  auto put = [](std::string& out, const auto& v) { out.append(reinterpret_cast<const char*>(&v), sizeof v); };
+  std::string v1 = "FLOE";
+  put(v1, std::uint16_t{1});
+  put(v1, static_cast<std::uint16_t>(Type::Hello));
+  put(v1, std::uint64_t{0});
+  put(v1, 0.0);
+  put(v1, 0.0);
+  put(v1, std::uint64_t{0});
+  put(v1, std::uint32_t{0});  // name
+  const std::string text = "oscillator\noscillators";
+  put(v1, static_cast<std::uint32_t>(text.size()));
+  v1 += text;
+  put(v1, std::uint32_t{0});  // no blocks
+  CHECK(kProtocolVersion == 2);
+  CHECK_THROWS_WITH(decodeHeader(v1.data(), v1.size()),
+                    Catch::Contains("protocol version 1 received, this build speaks 2") &&
+                        Catch::Contains("built from an older floe"));
 }

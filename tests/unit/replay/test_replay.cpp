@@ -4,7 +4,11 @@
 // recording of the explicit FEM's converged run, ends at the same interface displacement.
 #include <catch2/catch.hpp>
 
+#include <hdf5.h>
+
+#include <cstdint>
 #include <filesystem>
+#include <vector>
 
 #include "helpers.hpp"
 
@@ -14,6 +18,35 @@ namespace {
 
 std::string beam(const std::string& out, const std::string& extra) {
   return bin("floe") + " run " + source("configs/beam_pdfem.yaml") + " --out " + out + " --quiet --record " + extra;
+}
+
+// The HDF5 element class of dataset `path` in `file` (H5T_INTEGER, H5T_FLOAT), and its values.
+H5T_class_t datasetClass(const std::string& file, const std::string& path) {
+  hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  hid_t d = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
+  hid_t t = H5Dget_type(d);
+  H5T_class_t c = H5Tget_class(t);
+  H5Tclose(t);
+  H5Dclose(d);
+  H5Fclose(f);
+  return c;
+}
+
+// Rewrites dataset `path` as doubles, as a recording made before protocol version 2 stored it.
+void rewriteAsDoubles(const std::string& file, const std::string& path) {
+  hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  hid_t d = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
+  hid_t s = H5Dget_space(d);
+  std::vector<std::int64_t> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s)));
+  H5Dread(d, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Dclose(d);
+  H5Ldelete(f, path.c_str(), H5P_DEFAULT);
+  std::vector<double> x(v.begin(), v.end());
+  hid_t nd = H5Dcreate2(f, path.c_str(), H5T_NATIVE_DOUBLE, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Dwrite(nd, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, x.data());
+  H5Dclose(nd);
+  H5Sclose(s);
+  H5Fclose(f);
 }
 
 }  // namespace
@@ -51,4 +84,33 @@ TEST_CASE("the implicit FEM replayed on a recording of the explicit FEM ends at 
   CHECK(r.status == 0);
   CHECK(r.output.find("\"passed\": true") != std::string::npos);
   CHECK(r.output.find("\"exec\": \"floe-fem-implicit\"") != std::string::npos);
+}
+
+// PD adopts the hull's triangles (SET_MESH): the recording keeps the cells as integers
+// (protocol version 2); a recording made before, with the cells as doubles, replays all the same.
+TEST_CASE("a module fed an adopted mesh replays bitwise, also from a recording with the cells as doubles") {
+  std::string dir = tempDir("replay-adopted");
+  Result rec = sh(bin("floe") + " run " + source("configs/ship_ice_small.yaml") + " --out " + dir +
+                  "/rec --quiet --record --set time.steps=40");
+  INFO(rec.output);
+  REQUIRE(rec.status == 0);
+  const std::string traffic = dir + "/rec/traffic.h5", cells = "/pd/mesh/hull/cells";
+  CHECK(datasetClass(traffic, cells) == H5T_INTEGER);
+  const std::vector<double> before = readDataset(traffic, cells);
+  REQUIRE(before.size() % 3 == 0);
+  REQUIRE(!before.empty());
+  for (const char* form : {"int64", "float64"}) {
+    INFO("cells recorded as " << form);
+    if (std::string(form) == "float64") {
+      rewriteAsDoubles(traffic, cells);
+      REQUIRE(datasetClass(traffic, cells) == H5T_FLOAT);
+      CHECK(readDataset(traffic, cells) == before);
+    }
+    Result r = sh(bin("floe") + " replay " + dir + "/rec --module pd --quiet");
+    INFO(r.output);
+    CHECK(r.status == 0);
+    CHECK(r.output.find("\"passed\": true") != std::string::npos);
+    CHECK(r.output.find("\"steps\": 40") != std::string::npos);
+    CHECK(r.output.find("(bitwise)") != std::string::npos);
+  }
 }
