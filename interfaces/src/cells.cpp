@@ -6,43 +6,25 @@ namespace floe::cells {
 
 namespace {
 
-Reference makePoint() {
-  Reference r;
-  r.type = CellType::Point;
-  r.name = "";
-  r.dim = 0;
-  r.nodes = 1;
-  r.face_type = CellType::Point;
-  r.faces = 0;
-  return r;
+// The fields every reference cell sets; the node coordinates and faces are added by each.
+Reference base(CellType type, std::string_view name, int dim, int nodes, CellType face_type, int faces) {
+  return Reference{.type = type, .name = name, .dim = dim, .nodes = nodes, .face_type = face_type, .faces = faces};
 }
 
 Reference makeLine2() {
-  Reference r;
-  r.type = CellType::Line2;
-  r.name = "line2";
-  r.dim = 1;
-  r.nodes = 2;
+  Reference r = base(CellType::Line2, "line2", 1, 2, CellType::Point, 2);
   r.xi[0] = {-1, 0, 0};
   r.xi[1] = {1, 0, 0};
-  r.face_type = CellType::Point;
-  r.faces = 2;
-  r.face[0] = {1, {0}, {-1, 0, 0}, 1};
-  r.face[1] = {1, {1}, {1, 0, 0}, 1};
+  r.face[faceOf(0, -1)] = {1, {0}, {-1, 0, 0}, 1};
+  r.face[faceOf(0, 1)] = {1, {1}, {1, 0, 0}, 1};
   return r;
 }
 
 Reference makeTri3() {
-  Reference r;
-  r.type = CellType::Tri3;
-  r.name = "tri3";
-  r.dim = 2;
-  r.nodes = 3;
+  Reference r = base(CellType::Tri3, "tri3", 2, 3, CellType::Line2, 3);
   r.xi[0] = {0, 0, 0};
   r.xi[1] = {1, 0, 0};
   r.xi[2] = {0, 1, 0};
-  r.face_type = CellType::Line2;
-  r.faces = 3;
   r.face[0] = {2, {0, 1}, {0, -1, 0}, 0};
   r.face[1] = {2, {1, 2}, {1, 1, 0}, 1};
   r.face[2] = {2, {2, 0}, {-1, 0, 0}, 0};
@@ -50,17 +32,11 @@ Reference makeTri3() {
 }
 
 Reference makeQuad4() {
-  Reference r;
-  r.type = CellType::Quad4;
-  r.name = "quad4";
-  r.dim = 2;
-  r.nodes = 4;
+  Reference r = base(CellType::Quad4, "quad4", 2, 4, CellType::Line2, 4);
   r.xi[0] = {-1, -1, 0};
   r.xi[1] = {1, -1, 0};
   r.xi[2] = {1, 1, 0};
   r.xi[3] = {-1, 1, 0};
-  r.face_type = CellType::Line2;
-  r.faces = 4;
   r.face[faceOf(0, -1)] = {2, {3, 0}, {-1, 0, 0}, 1};
   r.face[faceOf(0, 1)] = {2, {1, 2}, {1, 0, 0}, 1};
   r.face[faceOf(1, -1)] = {2, {0, 1}, {0, -1, 0}, 1};
@@ -69,14 +45,8 @@ Reference makeQuad4() {
 }
 
 Reference makeHex8() {
-  Reference r;
-  r.type = CellType::Hex8;
-  r.name = "hex8";
-  r.dim = 3;
-  r.nodes = 8;
+  Reference r = base(CellType::Hex8, "hex8", 3, 8, CellType::Quad4, 6);
   r.xi = {{{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}, {-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}}};
-  r.face_type = CellType::Quad4;
-  r.faces = 6;
   r.face[faceOf(0, -1)] = {4, {3, 0, 4, 7}, {-1, 0, 0}, 1};
   r.face[faceOf(0, 1)] = {4, {1, 2, 6, 5}, {1, 0, 0}, 1};
   r.face[faceOf(1, -1)] = {4, {0, 1, 5, 4}, {0, -1, 0}, 1};
@@ -90,8 +60,8 @@ Reference makeHex8() {
 
 const Reference& reference(CellType type) {
   // Function-local: usable from other translation units' static initialisers.
-  static const Reference point = makePoint(), line2 = makeLine2(), tri3 = makeTri3(), quad4 = makeQuad4(),
-                         hex8 = makeHex8();
+  static const Reference point = base(CellType::Point, "", 0, 1, CellType::Point, 0), line2 = makeLine2(),
+                         tri3 = makeTri3(), quad4 = makeQuad4(), hex8 = makeHex8();
   switch (type) {
     case CellType::Point: return point;
     case CellType::Line2: return line2;

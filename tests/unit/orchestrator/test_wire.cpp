@@ -22,6 +22,17 @@ Header sample(std::uint16_t type) {
   h.blocks = {{"embedded.displacement", 3, 1000}, {"scalars", 1, 4}, {"cells", 8, 5, Dtype::Int64}};
   return h;
 }
+
+// A ROUTER (the orchestrator's side) and a DEALER named `peer` (a module) connected in-process.
+struct SocketPair {
+  zmq::context_t ctx{1};
+  zmq::socket_t router{ctx, zmq::socket_type::router}, dealer{ctx, zmq::socket_type::dealer};
+  SocketPair(const std::string& endpoint, const std::string& peer) {
+    router.bind(endpoint);
+    dealer.set(zmq::sockopt::routing_id, peer);
+    dealer.connect(endpoint);
+  }
+};
 }  // namespace
 
 TEST_CASE("every message type round-trips through encode/decode", "[wire]") {
@@ -126,11 +137,8 @@ TEST_CASE("data frames must match the header", "[wire]") {
 }
 
 TEST_CASE("a message goes over ZeroMQ and comes back intact, zero-copy buffers included", "[wire]") {
-  zmq::context_t ctx(1);
-  zmq::socket_t router(ctx, zmq::socket_type::router), dealer(ctx, zmq::socket_type::dealer);
-  router.bind("inproc://t");
-  dealer.set(zmq::sockopt::routing_id, "pd");
-  dealer.connect("inproc://t");
+  SocketPair sockets("inproc://t", "pd");
+  auto &router = sockets.router, &dealer = sockets.dealer;
   floe::SendBuffer buf;
   buf.resize(300000);
   auto w = buf.writable();
@@ -163,11 +171,8 @@ TEST_CASE("a message goes over ZeroMQ and comes back intact, zero-copy buffers i
 }
 
 TEST_CASE("an integer block (cells) round-trips exactly, and is never read as doubles", "[wire]") {
-  zmq::context_t ctx(1);
-  zmq::socket_t router(ctx, zmq::socket_type::router), dealer(ctx, zmq::socket_type::dealer);
-  router.bind("inproc://ints");
-  dealer.set(zmq::sockopt::routing_id, "hull");
-  dealer.connect("inproc://ints");
+  SocketPair sockets("inproc://ints", "hull");
+  auto &router = sockets.router, &dealer = sockets.dealer;
   // Values a double cannot hold (above 2^53) and a negative one: only an integer block keeps them.
   const std::vector<std::int64_t> cells = {0, 1, 2, (std::int64_t(1) << 53) + 1, -5, std::int64_t(1) << 62};
   const std::vector<double> points = {0, 0, 0, 1, 0, 0, 0, 1, 0};
