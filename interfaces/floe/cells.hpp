@@ -53,6 +53,7 @@ std::optional<CellType> fromName(std::string_view name);
 // As fromName, but throws std::runtime_error naming `what` (the mesh) and the known names.
 CellType parseName(std::string_view name, const std::string& what);
 inline int nodeCount(CellType type) { return reference(type).nodes; }
+inline std::string name(CellType type) { return std::string(reference(type).name); }
 
 // Shape functions N_a(xi) at natural coordinates xi (the first dim entries are read) and their
 // derivatives dN_a / dxi_d (d < dim). Tensor-product cells: N_a = prod_d (1 + xi_a,d xi_d) / 2^dim

@@ -73,7 +73,7 @@ struct Description {
 // inside them (eq. 9) and back (eq. 6).
 struct CouplingMesh {
   std::vector<double> points;        // 3 coordinates per point [m]
-  std::string cell_type;             // "" (points only), "hex8", "quad4" or "tri3" (surfaces)
+  std::string cell_type;             // floe/cells.hpp's name: "" (points only), "hex8", "quad4", "tri3"
   std::vector<std::int64_t> cells;   // nodes_per_cell point indices per cell
   std::size_t pointCount() const { return points.size() / 3; }
 };

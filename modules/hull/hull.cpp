@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "floe/cells.hpp"
 #include "floe/checkpoint.hpp"
 #include "lindqvist.hpp"
 
@@ -227,7 +228,7 @@ CouplingMesh Hull::couplingMesh(const std::string& mesh) {
   if (mesh != "surface") throw std::runtime_error("hull has no mesh " + mesh);
   CouplingMesh m;
   m.points = positionsAt(0.0);
-  m.cell_type = "tri3";  // the triangles (PD adopts them for contact)
+  m.cell_type = floe::cells::name(floe::cells::CellType::Tri3);  // the triangles (PD adopts them for contact)
   m.cells = local_.triangles;
   return m;
 }

@@ -140,7 +140,7 @@ void FemModuleBase::setup() {
 floe::CouplingMesh FemModuleBase::couplingMesh(const std::string& mesh) {
   if (mesh != "interface") throw std::runtime_error(kind() + ": no mesh '" + mesh + "' (it has: interface)");
   floe::CouplingMesh cm;
-  cm.cell_type = std::string(cells::reference(cellType(model_.type)).name);
+  cm.cell_type = cells::name(cellType(model_.type));
   cm.points.reserve(model_.interface_nodes.size() * 3);
   for (std::int64_t n : model_.interface_nodes)
     for (int a = 0; a < 3; ++a) cm.points.push_back(model_.mesh.x[3 * n + a]);

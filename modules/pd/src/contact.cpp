@@ -1,6 +1,7 @@
 // Ship-ice physics of the PD module: gravity/buoyancy (eq. 19-21) and hull contact (eq. 22-28).
 #include "contact.hpp"
 
+#include "floe/cells.hpp"
 #include "floe/checkpoint.hpp"
 
 #include <algorithm>
@@ -98,7 +99,7 @@ double ShipIce::stableTimeStep(const Model& m) const {
 }
 
 void ShipIce::adoptHull(const floe::CouplingMesh& mesh) {
-  if (mesh.cell_type != "tri3")
+  if (floe::cells::fromName(mesh.cell_type) != floe::cells::CellType::Tri3)
     throw std::runtime_error("pd: mesh hull must be fed by a triangle mesh (tri3), got cell type '" + mesh.cell_type +
                              "' (floe-hull's surface)");
   hx_ = mesh.points;
@@ -131,7 +132,7 @@ void ShipIce::adoptHull(const floe::CouplingMesh& mesh) {
 floe::CouplingMesh ShipIce::hullMesh() const {
   floe::CouplingMesh m;
   m.points = hx_;
-  m.cell_type = "tri3";
+  m.cell_type = floe::cells::name(floe::cells::CellType::Tri3);
   m.cells = tris_;
   return m;
 }
