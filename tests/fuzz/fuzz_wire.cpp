@@ -19,7 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   // Frame sizes derived from the input: the expected sizes, and corrupted ones.
   std::vector<std::size_t> frames;
-  for (const Block& b : h.blocks) frames.push_back(b.values() * sizeof(double));
+  for (const Block& b : h.blocks) frames.push_back(b.bytes());
   try {
     checkFrames(h, frames);
   } catch (const WireError&) {
@@ -48,5 +48,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (h2.type != h.type || h2.step != h.step || h2.name != h.name || h2.text != h.text ||
       h2.blocks.size() != h.blocks.size() || std::memcmp(&h2.time, &h.time, sizeof h.time) != 0)
     std::abort();
+  for (std::size_t i = 0; i < h.blocks.size(); ++i)
+    if (h2.blocks[i].dtype != h.blocks[i].dtype || h2.blocks[i].count != h.blocks[i].count) std::abort();
   return 0;
 }

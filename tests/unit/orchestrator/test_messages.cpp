@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "mapping.hpp"
 #include "messages.hpp"
 
 using namespace floe::orch;
@@ -17,6 +18,17 @@ TEST_CASE("the cells block of SET_MESH has one component per node of the cell", 
   CHECK(cellBlockComponents("tri3") == 3);
   CHECK(cellBlockComponents("") == 1);
   CHECK_THROWS_WITH(cellBlockComponents("tet4"), Catch::Contains("unknown cell type 'tet4'"));
+  // The mappings count the nodes of a cell as SET_MESH does (once 0 for tri3 there, 3 here).
+  for (const char* type : {"", "tri3", "quad4", "hex8"}) {
+    MeshData d;
+    d.name = "hull/surface";
+    d.cell_type = type;
+    CHECK(d.nodesPerCell() == static_cast<int>(cellBlockComponents(type)));
+  }
+  MeshData bad;
+  bad.name = "hull/surface";
+  bad.cell_type = "tet4";
+  CHECK_THROWS_WITH(bad.nodesPerCell(), Catch::Contains("mesh hull/surface: unknown cell type 'tet4'"));
 }
 
 TEST_CASE("SET_MESH names the mesh and the cell type and views the given arrays", "[messages]") {
