@@ -1,5 +1,5 @@
 # PD: the kernel / material / lattice library (also driven by tests and floe-bench) and the module.
-add_library(floe_pd_core STATIC src/pd_model.cpp src/pd_kernel.cpp src/pd_module.cpp src/contact.cpp src/short_range.cpp src/floes.cpp src/water_flow.cpp)
+add_library(floe_pd_core STATIC src/bond_law.cpp src/pd_model.cpp src/pd_kernel.cpp src/pd_module.cpp src/contact.cpp src/short_range.cpp src/floes.cpp src/water_flow.cpp)
 target_include_directories(floe_pd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(floe_pd_core PUBLIC floe_interfaces OpenMP::OpenMP_CXX Eigen3::Eigen)
 # FMA contraction and errno-free sqrt let the bond loop vectorise (results stay independent of

@@ -19,7 +19,7 @@ inline Config benchLatticeConfig(int nx, int ny, int nz) {
   c.youngs_modulus = 6.83e9;
   c.poissons_ratio = 0.25;
   c.density = 894;
-  c.critical_stretch = criticalStretchFromKIC(3, 115e3, c.youngs_modulus, 0.75);
+  c.critical_stretch = Pmb::criticalStretchFromKIC(3, 115e3, c.youngs_modulus, 0.75);
   c.compressive_factor = 4.0;
   Box b;
   b.lo = {0, 0, 0};

@@ -15,7 +15,8 @@ namespace floe::pd {
 // f_i = sum_k mu_k c G_k beta_k V s_k (xi_k + eta_k)/|xi_k + eta_k|  (eq. 2, 10)
 // with eta = u_j - u_i, s = (|xi+eta|^2 - |xi|^2) / (|xi| (|xi+eta| + |xi|)) (eq. 3 without
 // cancellation: |xi+eta|^2 - |xi|^2 = eta.(2 xi + eta) is formed from eta alone), and the
-// failure test s >= s0 (eq. 4) done as num >= s0 |xi| (r + |xi|), no division.
+// failure test s >= s0 (eq. 4) done as num >= s0 |xi| (r + |xi|), no division. The law (force,
+// energy, failure test and their constants) is Pmb's (bond_law.hpp); this file does the loops.
 // Loop order: rows of consecutive particles; for each stencil offset k the inner loop over the
 // row is unit-stride in every array (u_i, u_{i+off}, bits, f), which the compiler vectorises.
 namespace {
@@ -26,20 +27,19 @@ template <class R>
 struct BondConst {
   std::int64_t o;                 // site offset
   R xx, xy, xz, tx, ty, tz;       // xi and 2 xi
-  R L, cf, cfLL, s0L, scL;        // |xi|, c beta V/|xi|, c beta V |xi|, s0 |xi|, sc |xi|
+  R L;                            // |xi|
+  Pmb::BondConstants<R> law;      // the bond law's constants of the offset (bond_law.hpp)
   double hx, hy, hz;              // n_d^2 / 2 (surface-correction weights; G stays double)
   std::uint64_t bit;              // the offset's bit in its mask word
 };
 
 // One bond's arithmetic in precision R (eq. 2-4), shared by both kernel loops and precisions:
 // eta = u_j - u_i is formed in double (the state) and rounded to R; then p = xi + eta,
-// num = eta.(2 xi + eta) = |xi+eta|^2 - |xi|^2, r = |p|, rl = r + |xi|, out = the failure test
-// of eq. 4 (s >= s0, or s <= -sc) as num >= s0 |xi| rl, the correction factor G (in double, from
-// the two particles' weights gs = G_i + G_j per direction), and fs = c G beta V s / r before the
-// bond mask. For R = double every expression is the one of the exact kernel (bitwise the same
-// results). For float, G multiplies in double: a narrowing conversion of G would be sunk into
-// the `alive` branch, where GCC will not if-convert it (it may trap), and the loop would not
-// vectorise.
+// num = eta.(2 xi + eta) = |xi+eta|^2 - |xi|^2, r = |p|, rl = r + |xi|, the correction factor
+// G (in double, from the two particles' weights gs = G_i + G_j per direction); the bond law
+// (Pmb::BondConstants) gives out = its failure test (eq. 4 and the compressive limit) and
+// fs = c G beta V s / r (eq. 2) before the bond mask. For R = double every expression is the one
+// of the exact kernel (bitwise the same results).
 template <class R, bool k3D, bool kCorrection>
 struct Bond {
   R px, py, pz, num, rl;
@@ -55,14 +55,13 @@ struct Bond {
     num = k3D ? ex * (b.tx + ex) + ey * (b.ty + ey) + ez * (b.tz + ez) : ex * (b.tx + ex) + ey * (b.ty + ey);
     const R rr = std::sqrt(r2);
     rl = rr + b.L;
-    out = (num >= b.s0L * rl) | (num <= -b.scL * rl);  // eq. 4 (+ compressive limit)
+    out = b.law.broken(num, rl);  // eq. 4 (+ compressive limit)
     G = 1.0;
     if constexpr (kCorrection) {
       G = b.hx * gsx + b.hy * gsy;
       if constexpr (k3D) G += b.hz * gsz;
     }
-    if constexpr (std::is_same_v<R, double>) fs = b.cf * G * num / (rr * rl);  // c G beta V s / r
-    else fs = G * static_cast<double>(b.cf * num / (rr * rl));
+    fs = b.law.forceScale(G, num, rr, rl);  // c G beta V s / r (eq. 2)
   }
 };
 
@@ -166,7 +165,6 @@ void Model::forceKernel() {
   const double* __restrict gx = kCorrection ? gcorr_[0].data() : nullptr;
   const double* __restrict gy = kCorrection ? gcorr_[1].data() : nullptr;
   const double* __restrict gz = kCorrection ? gcorr_[2].data() : nullptr;
-  const double s0 = s0_, sc = sc_;
   // Formed every step (K entries, a few microseconds) in a buffer kept between steps: no
   // allocation in the step.
   static thread_local std::vector<BondConst<R>> bconst;
@@ -175,8 +173,8 @@ void Model::forceKernel() {
   for (int k = 0; k < K; ++k) {
     const double L = len_[k];
     bconst[k] = {off_[k], r(xi_[0][k]), r(xi_[1][k]), r(xi_[2][k]), r(2 * xi_[0][k]), r(2 * xi_[1][k]),
-                 r(2 * xi_[2][k]), r(L), r(coef_[k]), r(coef_[k] * L * L), r(s0 * L), r(sc * L), half_n2_[0][k],
-                 half_n2_[1][k], half_n2_[2][k], 1ull << (k & 63)};
+                 r(2 * xi_[2][k]), r(L), bond_[k].as<R>(), half_n2_[0][k], half_n2_[1][k], half_n2_[2][k],
+                 1ull << (k & 63)};
   }
   const BondConst<R>* bcs = bconst.data();
   static constexpr auto table = groupTable<k3D, kCorrection, R>(std::make_integer_sequence<int, kMaxGroup>{});
@@ -211,6 +209,9 @@ void Model::forceKernel() {
       const BondConst<R>& b = bcs[k];
       std::uint64_t* __restrict bw = bits + static_cast<std::size_t>(k >> 6) * S + g0;
       const std::int64_t o = b.o;
+      // The law's constants as a local copy: GCC then keeps them in registers across the loop
+      // (with the energy called on b.law, the energy loop of the double kernel did not vectorise).
+      const Pmb::BondConstants<R> law = b.law;
 #pragma omp simd reduction(+ : e, nb)
       for (int i = 0; i < n; ++i) {
         const Bond<R, k3D, kCorrection> d(b, uxi[i + o] - uxi[i], uyi[i + o] - uyi[i], k3D ? uzi[i + o] - uzi[i] : 0.0,
@@ -227,11 +228,11 @@ void Model::forceKernel() {
         fyr[i] += fs * static_cast<double>(d.py);
         if constexpr (k3D) fzr[i] += fs * static_cast<double>(d.pz);
         if constexpr (kEnergy) {
-          const double s = static_cast<double>(d.num) / (static_cast<double>(b.L) * static_cast<double>(d.rl));
-          // 1/2 sum_j (1/2 c s^2 |xi|) V_j. Double: written as in the exact kernel, since GCC's
+          const double s = static_cast<double>(d.num) / (static_cast<double>(b.L) * static_cast<double>(d.rl));  // eq. 3
+          // 1/2 sum_j (1/2 c s^2 |xi|) V_j. Double: the select of the exact kernel, since GCC's
           // choice of which product to fuse (FMA) depends on the form, and the results stay bitwise.
-          if constexpr (std::is_same_v<R, double>) e += alive ? 0.25 * b.cfLL * d.G * s * s : 0.0;
-          else e += ifAlive<R>(alive, 0.25 * static_cast<double>(b.cfLL) * d.G * s * s);
+          if constexpr (std::is_same_v<R, double>) e += alive ? law.energyDensity(d.G, s) : 0.0;
+          else e += ifAlive<R>(alive, law.energyDensity(d.G, s));
         }
         nb += brk ? 1 : 0;
       }

@@ -16,22 +16,9 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kTol = 1e-9;  // relative to dx, for "on the box boundary"
 }  // namespace
 
-double micromodulus(const Config& cfg) {
-  const double delta = cfg.horizon_factor * cfg.dx;
-  if (cfg.dimension == 3) {
-    const double K = cfg.youngs_modulus / (3.0 * (1.0 - 2.0 * cfg.poissons_ratio));
-    return 18.0 * K / (kPi * std::pow(delta, 4));  // c = 18K/(pi delta^4) (eq. 2; = 12E/(pi delta^4) at nu = 1/4)
-  }
-  return 9.0 * cfg.youngs_modulus / (kPi * cfg.thickness * std::pow(delta, 3));  // 2D plane stress
-}
-
-double criticalStretchFromG0(int dimension, double G0, double E, double delta) {
-  if (dimension == 3) return std::sqrt(5.0 * kPi * G0 / (18.0 * E * delta));  // eq. 15 (as in the paper)
-  return std::sqrt(4.0 * kPi * G0 / (9.0 * E * delta));  // 2D plane stress (Madenci & Oterkus)
-}
-
-double criticalStretchFromKIC(int dimension, double KIC, double E, double delta) {
-  return criticalStretchFromG0(dimension, KIC * KIC / E, E, delta);  // G0 = K_I^2/E (eq. 17) -> eq. 18
+Pmb bondLaw(const Config& cfg) {
+  return Pmb::make(cfg.dimension, cfg.youngs_modulus, cfg.poissons_ratio, cfg.thickness, cfg.horizon_factor * cfg.dx,
+                   cfg.critical_stretch, cfg.compressive_factor);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -48,9 +35,7 @@ void Model::build(const Config& cfg) {
   dx_ = cfg.dx;
   delta_ = cfg.horizon_factor * dx_;
   volume_ = dim_ == 3 ? dx_ * dx_ * dx_ : dx_ * dx_ * cfg.thickness;
-  c_ = floe::pd::micromodulus(cfg);
-  s0_ = cfg.critical_stretch;
-  sc_ = std::isfinite(cfg.compressive_factor) && std::isfinite(s0_) ? cfg.compressive_factor * s0_ : kInf;
+  law_ = floe::pd::bondLaw(cfg);
 
   // Lattice index range covering all boxes.
   std::array<long, 3> lo{0, 0, 0}, hi{0, 0, 0};
@@ -80,7 +65,7 @@ void Model::build(const Config& cfg) {
   }
 
   // Stencil: all lattice offsets with 0 < |xi| <= delta, in memory order.
-  off_.clear(); len_.clear(); beta_.clear(); coef_.clear(); step_.clear();
+  off_.clear(); len_.clear(); beta_.clear(); bond_.clear(); step_.clear();
   for (int d = 0; d < 3; ++d) { xi_[d].clear(); half_n2_[d].clear(); }
   const int P = pad_;
   const double m2 = cfg.horizon_factor * cfg.horizon_factor * (1.0 + 1e-12);
@@ -97,7 +82,6 @@ void Model::build(const Config& cfg) {
         // Partial volume of the neighbour cell inside the horizon (Madenci & Oterkus).
         const double beta = L <= delta_ - 0.5 * dx_ + kTol * dx_ ? 1.0 : (delta_ + 0.5 * dx_ - L) / dx_;
         beta_.push_back(beta);
-        coef_.push_back(c_ * beta * volume_ / L);
         half_n2_[0].push_back(0.5 * a * a / r2);
         half_n2_[1].push_back(0.5 * b * b / r2);
         half_n2_[2].push_back(0.5 * c * c / r2);
@@ -114,7 +98,7 @@ void Model::build(const Config& cfg) {
   sites_ = static_cast<std::size_t>(np_[0]) * np_[1] * np_[2] + 2 * slack_;
   if (sites_ >= (1ull << 32)) throw std::invalid_argument("lattice too large (2^32 sites)");
   if (cfg.partial_volume_moments) matchMoments();
-  for (int k = 0; k < K; ++k) coef_[k] = c_ * beta_[k] * volume_ / len_[k];
+  for (int k = 0; k < K; ++k) bond_.push_back(law_.constants(beta_[k], volume_, len_[k]));
 
   // Existence.
   exists_.assign(sites_, 0);
@@ -436,7 +420,7 @@ Model::BondGeometry Model::bondGeometry(std::size_t g, int k) const {
 double Model::bondStiffnessSum(std::size_t g) const {
   double s = 0;
   for (int k = 0; k < stencilSize(); ++k)
-    if (bondIntact(g, k)) s += coef_[k] * bondFactor(g, k);  // c G beta V / |xi|
+    if (bondIntact(g, k)) s += bond_[k].bondStiffness(bondFactor(g, k));  // c G beta V / |xi| (eq. 14)
   return s;
 }
 
@@ -498,8 +482,7 @@ double Model::strainEnergyDensity(std::size_t g) const {
   for (int k = 0; k < stencilSize(); ++k) {
     if (!bondIntact(g, k)) continue;
     const BondGeometry b = bondGeometry(g, k);
-    const double s = b.stretch();
-    W += 0.25 * c_ * b.G * beta_[k] * volume_ * s * s * b.L;  // 1/2 sum_j (1/2 c s^2 |xi|) V_j
+    W += bond_[k].energyDensity(b.G, b.stretch());  // 1/2 sum_j (1/2 c s^2 |xi|) V_j
   }
   return W;
 }
@@ -514,7 +497,7 @@ double Model::sectionForce(int axis, double coordinate) const {
       if (!bondIntact(g, k)) continue;
       const BondGeometry b = bondGeometry(g, k);
       // Force on the low-side particle from j (eq. 2), times V_i: tension pulls it toward +axis.
-      F += coef_[k] * b.G * b.num / (b.r * (b.r + b.L)) * b.p[axis] * volume_;
+      F += bond_[k].forceScale(b.G, b.num, b.r, b.r + b.L) * b.p[axis] * volume_;
     }
   }
   return F;

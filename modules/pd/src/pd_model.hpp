@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "bond_law.hpp"
+
 namespace floe {
 class CheckpointWriter;
 class CheckpointReader;
@@ -91,12 +93,8 @@ struct Config {
   bool mixed_precision = false;
 };
 
-// Micromodulus c: 3D c = 18K/(pi delta^4), K = E/(3(1-2nu)); 2D plane stress c = 9E/(pi t delta^3).
-double micromodulus(const Config& cfg);
-// Critical stretch from the critical energy release rate G0: 3D eq. 15, 2D sqrt(4 pi G0/(9 E delta)).
-double criticalStretchFromG0(int dimension, double G0, double E, double delta);
-// From the fracture toughness K_IC: G0 = K_IC^2/E (eq. 17), then eq. 15 (3D: eq. 18).
-double criticalStretchFromKIC(int dimension, double KIC, double E, double delta);
+// The bond law of cfg (bond_law.hpp): micromodulus, critical stretch, compressive limit.
+Pmb bondLaw(const Config& cfg);
 
 struct StepSums {
   double kinetic = 0, strain = 0;
@@ -137,7 +135,8 @@ class Model {
   int stencilSize() const { return static_cast<int>(off_.size()); }
   double horizon() const { return delta_; }
   double particleVolume() const { return volume_; }
-  double micromodulus() const { return c_; }
+  double micromodulus() const { return law_.micromodulus; }
+  const Pmb& bondLaw() const { return law_; }
   std::size_t bytesAllocated() const;
   double bondsPerParticle() const;  // intact directed bonds per particle (now)
   // Reference position of a site.
@@ -153,7 +152,7 @@ class Model {
   // Component d of site g is integrated (a real particle, not prescribed by a boundary box).
   bool integrated(std::size_t g, int d) const { return free_mask_[g] >> d & 1u; }
   // c beta_k V / |xi_k| of offset k: the bond force density is this x G s (xi+eta)/|xi+eta| (eq. 2).
-  double bondCoefficient(int k) const { return coef_[static_cast<std::size_t>(k)]; }
+  double bondCoefficient(int k) const { return bond_[static_cast<std::size_t>(k)].stiffness; }
 
   // ---- time stepping
   double stableTimeStep() const;  // eq. 14, minimum over particles
@@ -233,7 +232,8 @@ class Model {
 
   Config cfg_;
   int dim_ = 3;
-  double dx_ = 0, delta_ = 0, volume_ = 0, c_ = 0, s0_ = kInf, sc_ = kInf;
+  double dx_ = 0, delta_ = 0, volume_ = 0;
+  Pmb law_;  // the bond law (bond_law.hpp)
   int pad_ = 0;
   std::array<int, 3> n_{0, 0, 0};       // lattice sites per direction (unpadded)
   std::array<int, 3> np_{0, 0, 0};      // lattice extent (no padding: see slack_)
@@ -246,10 +246,11 @@ class Model {
   std::size_t sites_ = 0, n_particles_ = 0;
   int words_ = 0;
 
-  // Stencil (per offset k): site offset, xi, |xi|, partial volume beta, c beta V / |xi|,
-  // and 0.5 n_d^2 for the surface-correction interpolation.
+  // Stencil (per offset k): site offset, xi, |xi|, partial volume beta, 0.5 n_d^2 for the
+  // surface-correction interpolation, and the bond law's constants of the offset.
   std::vector<std::int64_t> off_;
-  std::vector<double> xi_[3], len_, beta_, coef_, half_n2_[3];
+  std::vector<double> xi_[3], len_, beta_, half_n2_[3];
+  std::vector<Pmb::BondConstants<double>> bond_;
 
   struct Row { std::uint32_t start, length; };
   std::vector<Row> rows_;

@@ -171,9 +171,9 @@ Config parseConfig(const floe::Params& p) {
   if (given > 1) m.fail("critical_stretch", "give one of critical_stretch, fracture_energy, fracture_toughness");
   if (m.has("critical_stretch")) c.critical_stretch = m.number("critical_stretch", floe::Range::positive());
   if (m.has("fracture_energy"))
-    c.critical_stretch = criticalStretchFromG0(dim, m.number("fracture_energy", floe::Range::positive()), c.youngs_modulus, delta);
+    c.critical_stretch = Pmb::criticalStretchFromG0(dim, m.number("fracture_energy", floe::Range::positive()), c.youngs_modulus, delta);
   if (m.has("fracture_toughness"))
-    c.critical_stretch = criticalStretchFromKIC(dim, m.number("fracture_toughness", floe::Range::positive()), c.youngs_modulus, delta);
+    c.critical_stretch = Pmb::criticalStretchFromKIC(dim, m.number("fracture_toughness", floe::Range::positive()), c.youngs_modulus, delta);
   if (m.has("compressive_factor")) {
     c.compressive_factor = m.number("compressive_factor", floe::Range::positive());
     if (!given) m.fail("compressive_factor", "needs a tensile critical stretch");
