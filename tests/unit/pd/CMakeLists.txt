@@ -1,4 +1,6 @@
 # Timeouts: about 3x the time of each under ctest -j2 on the shared 2-core machine (2026-12-16).
+# The PMB bond law (bond_law.hpp) against formulas written out in the test.
+floe_add_test(pd_bond_law SOURCES test_bond_law.cpp LIBS floe_pd_core LABELS pd TIMEOUT 60)
 floe_add_test(pd_elastic SOURCES test_pd_elastic.cpp LIBS floe_pd_core LABELS pd TIMEOUT 180)
 floe_add_test(pd_crack SOURCES test_pd_crack.cpp LIBS floe_pd_core LABELS pd TIMEOUT 300)
 floe_add_test(pd_scene SOURCES test_pd_scene.cpp LIBS floe_test_support LABELS pd RUNS floe floe-pd TIMEOUT 120)
