@@ -4,7 +4,8 @@
 // stretch and the compressive limit. The lattice, the bond kinematics (eta, the stretch of eq. 3)
 // and the loops stay in the model (pd_model.cpp, pd_kernel.cpp).
 //
-// The interface a bond law gives the model (a new law is a new struct with the same members):
+// The interface a bond law gives the model (a new law is a new struct with the same members, and
+// BondLaw below names it; the model and the kernel use only that name):
 //  - Pmb::constants(beta, V, |xi|): the law's constants for the bonds of one stencil offset
 //    (as LAMMPS' init_one forms the coefficients of a type pair), in double; .as<R>() rounds them
 //    to the precision R of the bond arithmetic (float with `precision: mixed`);
@@ -81,5 +82,8 @@ struct Pmb {
     return {k, k * length * length, critical_stretch * length, compressive_stretch * length};
   }
 };
+
+// The bond law of the PD model (pd_model.*, pd_kernel.cpp).
+using BondLaw = Pmb;
 
 }  // namespace floe::pd

@@ -16,7 +16,7 @@ namespace floe::pd {
 // with eta = u_j - u_i, s = (|xi+eta|^2 - |xi|^2) / (|xi| (|xi+eta| + |xi|)) (eq. 3 without
 // cancellation: |xi+eta|^2 - |xi|^2 = eta.(2 xi + eta) is formed from eta alone), and the
 // failure test s >= s0 (eq. 4) done as num >= s0 |xi| (r + |xi|), no division. The law (force,
-// energy, failure test and their constants) is Pmb's (bond_law.hpp); this file does the loops.
+// energy, failure test and their constants) is BondLaw's (bond_law.hpp: Pmb); this file does the loops.
 // Loop order: rows of consecutive particles; for each stencil offset k the inner loop over the
 // row is unit-stride in every array (u_i, u_{i+off}, bits, f), which the compiler vectorises.
 namespace {
@@ -28,7 +28,7 @@ struct BondConst {
   std::int64_t o;                 // site offset
   R xx, xy, xz, tx, ty, tz;       // xi and 2 xi
   R L;                            // |xi|
-  Pmb::BondConstants<R> law;      // the bond law's constants of the offset (bond_law.hpp)
+  BondLaw::BondConstants<R> law;  // the bond law's constants of the offset (bond_law.hpp)
   double hx, hy, hz;              // n_d^2 / 2 (surface-correction weights; G stays double)
   std::uint64_t bit;              // the offset's bit in its mask word
 };
@@ -37,7 +37,7 @@ struct BondConst {
 // eta = u_j - u_i is formed in double (the state) and rounded to R; then p = xi + eta,
 // num = eta.(2 xi + eta) = |xi+eta|^2 - |xi|^2, r = |p|, rl = r + |xi|, the correction factor
 // G (in double, from the two particles' weights gs = G_i + G_j per direction); the bond law
-// (Pmb::BondConstants) gives out = its failure test (eq. 4 and the compressive limit) and
+// (BondLaw::BondConstants) gives out = its failure test (eq. 4 and the compressive limit) and
 // fs = c G beta V s / r (eq. 2) before the bond mask. For R = double every expression is the one
 // of the exact kernel (bitwise the same results).
 template <class R, bool k3D, bool kCorrection>
@@ -211,7 +211,7 @@ void Model::forceKernel() {
       const std::int64_t o = b.o;
       // The law's constants as a local copy: GCC then keeps them in registers across the loop
       // (with the energy called on b.law, the energy loop of the double kernel did not vectorise).
-      const Pmb::BondConstants<R> law = b.law;
+      const BondLaw::BondConstants<R> law = b.law;
 #pragma omp simd reduction(+ : e, nb)
       for (int i = 0; i < n; ++i) {
         const Bond<R, k3D, kCorrection> d(b, uxi[i + o] - uxi[i], uyi[i + o] - uyi[i], k3D ? uzi[i + o] - uzi[i] : 0.0,

@@ -16,8 +16,8 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kTol = 1e-9;  // relative to dx, for "on the box boundary"
 }  // namespace
 
-Pmb bondLaw(const Config& cfg) {
-  return Pmb::make(cfg.dimension, cfg.youngs_modulus, cfg.poissons_ratio, cfg.thickness, cfg.horizon_factor * cfg.dx,
+BondLaw bondLaw(const Config& cfg) {
+  return BondLaw::make(cfg.dimension, cfg.youngs_modulus, cfg.poissons_ratio, cfg.thickness, cfg.horizon_factor * cfg.dx,
                    cfg.critical_stretch, cfg.compressive_factor);
 }
 
@@ -35,7 +35,7 @@ void Model::build(const Config& cfg) {
   dx_ = cfg.dx;
   delta_ = cfg.horizon_factor * dx_;
   volume_ = dim_ == 3 ? dx_ * dx_ * dx_ : dx_ * dx_ * cfg.thickness;
-  law_ = floe::pd::bondLaw(cfg);
+  law_ = bondLaw(cfg);
 
   // Lattice index range covering all boxes.
   std::array<long, 3> lo{0, 0, 0}, hi{0, 0, 0};

@@ -94,7 +94,7 @@ struct Config {
 };
 
 // The bond law of cfg (bond_law.hpp): micromodulus, critical stretch, compressive limit.
-Pmb bondLaw(const Config& cfg);
+BondLaw bondLaw(const Config& cfg);
 
 struct StepSums {
   double kinetic = 0, strain = 0;
@@ -136,7 +136,6 @@ class Model {
   double horizon() const { return delta_; }
   double particleVolume() const { return volume_; }
   double micromodulus() const { return law_.micromodulus; }
-  const Pmb& bondLaw() const { return law_; }
   std::size_t bytesAllocated() const;
   double bondsPerParticle() const;  // intact directed bonds per particle (now)
   // Reference position of a site.
@@ -233,7 +232,7 @@ class Model {
   Config cfg_;
   int dim_ = 3;
   double dx_ = 0, delta_ = 0, volume_ = 0;
-  Pmb law_;  // the bond law (bond_law.hpp)
+  BondLaw law_;  // the bond law (bond_law.hpp)
   int pad_ = 0;
   std::array<int, 3> n_{0, 0, 0};       // lattice sites per direction (unpadded)
   std::array<int, 3> np_{0, 0, 0};      // lattice extent (no padding: see slack_)
@@ -250,7 +249,7 @@ class Model {
   // surface-correction interpolation, and the bond law's constants of the offset.
   std::vector<std::int64_t> off_;
   std::vector<double> xi_[3], len_, beta_, half_n2_[3];
-  std::vector<Pmb::BondConstants<double>> bond_;
+  std::vector<BondLaw::BondConstants<double>> bond_;
 
   struct Row { std::uint32_t start, length; };
   std::vector<Row> rows_;
