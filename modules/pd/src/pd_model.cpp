@@ -65,7 +65,7 @@ void Model::build(const Config& cfg) {
   }
 
   // Stencil: all lattice offsets with 0 < |xi| <= delta, in memory order.
-  off_.clear(); len_.clear(); beta_.clear(); bond_.clear(); step_.clear();
+  off_.clear(); len_.clear(); beta_.clear(); step_.clear();
   for (int d = 0; d < 3; ++d) { xi_[d].clear(); half_n2_[d].clear(); }
   const int P = pad_;
   const double m2 = cfg.horizon_factor * cfg.horizon_factor * (1.0 + 1e-12);
@@ -98,7 +98,7 @@ void Model::build(const Config& cfg) {
   sites_ = static_cast<std::size_t>(np_[0]) * np_[1] * np_[2] + 2 * slack_;
   if (sites_ >= (1ull << 32)) throw std::invalid_argument("lattice too large (2^32 sites)");
   if (cfg.partial_volume_moments) matchMoments();
-  for (int k = 0; k < K; ++k) bond_.push_back(law_.constants(beta_[k], volume_, len_[k]));
+  setBondConstants();
 
   // Existence.
   exists_.assign(sites_, 0);
@@ -395,6 +395,11 @@ bool Model::crossesPrecrack(const std::array<double, 3>& a, const std::array<dou
     if (u >= 0 && u <= 1 && v >= 0 && v <= 1) return true;
   }
   return false;
+}
+
+void Model::setBondConstants() {
+  bond_.clear();
+  for (int k = 0; k < stencilSize(); ++k) bond_.push_back(law_.constants(beta_[k], volume_, len_[k]));
 }
 
 double Model::bondFactor(std::size_t g, int k) const {
