@@ -9,7 +9,7 @@
 //  - Pmb::constants(beta, V, |xi|): the law's constants for the bonds of one stencil offset
 //    (as LAMMPS' init_one forms the coefficients of a type pair), in double; .as<R>() rounds them
 //    to the precision R of the bond arithmetic (float with `precision: mixed`);
-//  - BondConstants<R>::broken, ::forceScale, ::energyDensity, ::stiffness: one bond, given the
+//  - BondConstants<R>::broken, ::forceScale, ::energyDensity, ::bondStiffness: one bond, given the
 //    kinematics num = |xi+eta|^2 - |xi|^2 = eta.(2 xi + eta), r = |xi+eta|, rl = r + |xi| and
 //    the stretch s = num / (|xi| rl) (eq. 3 without cancellation), and the surface-correction
 //    factor G of the bond (Madenci & Oterkus; 1 without correction).
