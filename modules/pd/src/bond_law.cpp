@@ -10,14 +10,16 @@ constexpr double kPi = std::numbers::pi;
 }  // namespace
 
 Pmb Pmb::make(int dimension, double youngs_modulus, double poissons_ratio, double thickness, double delta,
-              double critical_stretch, double compressive_factor) {
+              double critical_stretch, double compressive_factor, double compressive_strength) {
   Pmb law;
   law.micromodulus = dimension == 3 ? micromodulus3D(youngs_modulus, poissons_ratio, delta)
                                     : micromodulus2D(youngs_modulus, thickness, delta);
   law.critical_stretch = critical_stretch;
-  law.compressive_stretch = std::isfinite(compressive_factor) && std::isfinite(critical_stretch)
-                                ? compressive_factor * critical_stretch  // |s_c| = 4 s0 in the paper (Section 5.1.1)
-                                : std::numeric_limits<double>::infinity();
+  if (compressive_strength > 0) law.compressive_stretch = compressive_strength / youngs_modulus;  // |s_c| = sigma_c / E
+  else
+    law.compressive_stretch = std::isfinite(compressive_factor) && std::isfinite(critical_stretch)
+                                  ? compressive_factor * critical_stretch  // |s_c| = 4 s0 in the paper (Section 5.1.1)
+                                  : std::numeric_limits<double>::infinity();
   return law;
 }
 

@@ -27,10 +27,11 @@ struct Pmb {
   double critical_stretch = std::numeric_limits<double>::infinity();     // s0 (eq. 4); inf: no failure
   double compressive_stretch = std::numeric_limits<double>::infinity();  // |s_c| = k s0 (Section 5.1.1); inf: none
 
-  // dimension 3: solid; 2: plane stress of thickness t. delta: the horizon [m]. compressive_factor
-  // k: |s_c| = k s0 (the paper: 4), inf (or s0 = inf): no compressive failure.
+  // dimension 3: solid; 2: plane stress of thickness t. delta: the horizon [m]. The compressive
+  // limit: compressive_strength sigma_c > 0: |s_c| = sigma_c / E; else compressive_factor k:
+  // |s_c| = k s0 (the paper: 4); k = inf (or s0 = inf): no compressive failure.
   static Pmb make(int dimension, double youngs_modulus, double poissons_ratio, double thickness, double delta,
-                  double critical_stretch, double compressive_factor);
+                  double critical_stretch, double compressive_factor, double compressive_strength = 0);
 
   // c = 18K/(pi delta^4), K = E/(3(1-2nu)) (3D; = 12E/(pi delta^4) of eq. 2 at nu = 1/4).
   static double micromodulus3D(double youngs_modulus, double poissons_ratio, double delta);

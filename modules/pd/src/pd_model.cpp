@@ -18,7 +18,7 @@ constexpr double kTol = 1e-9;  // relative to dx, for "on the box boundary"
 
 BondLaw bondLaw(const Config& cfg) {
   return BondLaw::make(cfg.dimension, cfg.youngs_modulus, cfg.poissons_ratio, cfg.thickness, cfg.horizon_factor * cfg.dx,
-                   cfg.critical_stretch, cfg.compressive_factor);
+                       cfg.critical_stretch, cfg.compressive_factor, cfg.compressive_strength);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -107,7 +107,7 @@ SheetBending Model::sheetBending() const {
 
 void Model::setCriticalStretch(double s0) {
   cfg_.critical_stretch = s0;
-  law_ = bondLaw(cfg_);  // s0 and the compressive limit k s0
+  law_ = bondLaw(cfg_);  // s0 and the compressive limit (k s0 or sigma_c / E)
   setBondConstants();
 }
 

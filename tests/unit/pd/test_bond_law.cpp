@@ -108,6 +108,12 @@ TEST_CASE("PMB failure: s >= s0 (eq. 4) and s <= -|s_c| break the bond", "[pd][b
   CHECK(elastic.compressive_stretch == kInf);
   CHECK_FALSE(broken(elastic, 0.5));
   CHECK_FALSE(broken(elastic, -0.5));
+  // compressive_strength sigma_c: |s_c| = sigma_c / E, whatever s0 and k.
+  const Pmb stress = Pmb::make(3, 6.83e9, 0.25, 0.0, 0.75, s0, 4.0, 11.84e6);
+  CHECK(stress.compressive_stretch == Approx(11.84e6 / 6.83e9).epsilon(1e-15));
+  CHECK(Pmb::make(3, 6.83e9, 0.25, 0.0, 0.75, 2 * s0, kInf, 11.84e6).compressive_stretch == stress.compressive_stretch);
+  CHECK(broken(stress, -1.001 * 11.84e6 / 6.83e9));
+  CHECK_FALSE(broken(stress, -0.999 * 11.84e6 / 6.83e9));
   // Mixed precision: the same test on the constants rounded to float.
   const auto k = stretched(L, L * (1 + 1.001 * s0));
   CHECK(law.constants(1.0, 1.0, L).as<float>().broken(static_cast<float>(k.num), static_cast<float>(k.rl)));
