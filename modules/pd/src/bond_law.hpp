@@ -9,7 +9,7 @@
 //  - Pmb::constants(beta, V, |xi|): the law's constants for the bonds of one stencil offset
 //    (as LAMMPS' init_one forms the coefficients of a type pair), in double; .as<R>() rounds them
 //    to the precision R of the bond arithmetic (float with `precision: mixed`);
-//  - BondConstants<R>::broken, ::forceScale, ::energyDensity, ::bondStiffness: one bond, given the
+//  - BondConstants<R>::broken, ::forceScale, ::bondStiffness and Pmb::energyDensity: one bond, given the
 //    kinematics num = |xi+eta|^2 - |xi|^2 = eta.(2 xi + eta), r = |xi+eta|, rl = r + |xi| and
 //    the stretch s = num / (|xi| rl) (eq. 3 without cancellation), and the surface-correction
 //    factor G of the bond (Madenci & Oterkus; 1 without correction).
@@ -67,15 +67,19 @@ struct Pmb {
       if constexpr (std::is_same_v<R, double>) return stiffness * G * num / (r * rl);
       else return G * static_cast<double>(stiffness * num / (r * rl));
     }
-    // The bond's share of W_i [J/m^3 per V]: 1/2 (1/2 c s^2 |xi|) G beta V_j (Madenci & Oterkus);
-    // W_i = V x the sum over the intact bonds of i.
-    [[gnu::always_inline]] double energyDensity(double G, double s) const {
-      return 0.25 * static_cast<double>(stiffness_xi2) * G * s * s;
-    }
     // c G beta V / |xi|: the bond's term of the stable-time-step sum (eq. 14) and of the ADR
     // fictitious density.
     [[gnu::always_inline]] double bondStiffness(double G) const { return static_cast<double>(stiffness) * G; }
   };
+
+  // The bond's share of W_i [J/m^3 per V]: 1/2 (1/2 c s^2 |xi|) G beta V_j (Madenci & Oterkus);
+  // W_i = V x the sum over the intact bonds of i. The constants by value: the kernel's energy
+  // loop then keeps them in registers (as a member called on the kernel's constants it did not
+  // vectorise; by value it compiles to the instructions of the hand-written kernel).
+  template <class R>
+  [[gnu::always_inline]] static double energyDensity(BondConstants<R> b, double G, double s) {
+    return 0.25 * static_cast<double>(b.stiffness_xi2) * G * s * s;
+  }
 
   // Constants of the bonds of length |xi| = length with partial volume beta, particle volume V.
   BondConstants<double> constants(double beta, double volume, double length) const {

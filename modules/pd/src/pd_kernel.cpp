@@ -209,9 +209,6 @@ void Model::forceKernel() {
       const BondConst<R>& b = bcs[k];
       std::uint64_t* __restrict bw = bits + static_cast<std::size_t>(k >> 6) * S + g0;
       const std::int64_t o = b.o;
-      // The law's constants as a local copy: GCC then keeps them in registers across the loop
-      // (with the energy called on b.law, the energy loop of the double kernel did not vectorise).
-      const BondLaw::BondConstants<R> law = b.law;
 #pragma omp simd reduction(+ : e, nb)
       for (int i = 0; i < n; ++i) {
         const Bond<R, k3D, kCorrection> d(b, uxi[i + o] - uxi[i], uyi[i + o] - uyi[i], k3D ? uzi[i + o] - uzi[i] : 0.0,
@@ -231,8 +228,8 @@ void Model::forceKernel() {
           const double s = static_cast<double>(d.num) / (static_cast<double>(b.L) * static_cast<double>(d.rl));  // eq. 3
           // 1/2 sum_j (1/2 c s^2 |xi|) V_j. Double: the select of the exact kernel, since GCC's
           // choice of which product to fuse (FMA) depends on the form, and the results stay bitwise.
-          if constexpr (std::is_same_v<R, double>) e += alive ? law.energyDensity(d.G, s) : 0.0;
-          else e += ifAlive<R>(alive, law.energyDensity(d.G, s));
+          if constexpr (std::is_same_v<R, double>) e += alive ? BondLaw::energyDensity(b.law, d.G, s) : 0.0;
+          else e += ifAlive<R>(alive, BondLaw::energyDensity(b.law, d.G, s));
         }
         nb += brk ? 1 : 0;
       }

@@ -487,7 +487,7 @@ double Model::strainEnergyDensity(std::size_t g) const {
   for (int k = 0; k < stencilSize(); ++k) {
     if (!bondIntact(g, k)) continue;
     const BondGeometry b = bondGeometry(g, k);
-    W += bond_[k].energyDensity(b.G, b.stretch());  // 1/2 sum_j (1/2 c s^2 |xi|) V_j
+    W += BondLaw::energyDensity(bond_[k], b.G, b.stretch());  // 1/2 sum_j (1/2 c s^2 |xi|) V_j
   }
   return W;
 }

@@ -89,7 +89,7 @@ SheetBending Model::sheetBending() const {
       const double num = e[0] * (2 * xi_[0][k] + e[0]) + e[1] * (2 * xi_[1][k] + e[1]) + e[2] * (2 * xi_[2][k] + e[2]);
       const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
       const double s = num / (L * (r + L));  // eq. 3
-      energy += bond_[k].energyDensity(bondFactor(g, k), s);  // W_i (the bond law's energy, bond_law.hpp)
+      energy += BondLaw::energyDensity(bond_[k], bondFactor(g, k), s);  // W_i (the bond law's energy, bond_law.hpp)
       smax = std::max(smax, s);
     }
   }

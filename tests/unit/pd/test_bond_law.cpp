@@ -30,7 +30,7 @@ double familyEnergy(const Pmb& law, int dim, double delta, double thickness, dou
   for (int i = 0; i < n; ++i) {
     const double xi = (i + 0.5) * h;
     const double dV = dim == 3 ? 4 * kPi * xi * xi * h : 2 * kPi * xi * h * thickness;
-    W += law.constants(1.0, dV, xi).energyDensity(1.0, s);
+    W += Pmb::energyDensity(law.constants(1.0, dV, xi), 1.0, s);
   }
   return W;
 }
@@ -70,7 +70,7 @@ TEST_CASE("PMB pairwise force is the derivative of the bond energy; the stiffnes
   CHECK(b.stiffness == Approx(law.micromodulus * beta * V / L).epsilon(1e-15));  // c beta V/|xi| (eq. 14)
   CHECK(b.bondStiffness(G) == Approx(G * law.micromodulus * beta * V / L).epsilon(1e-15));
   // The bond's energy, both halves: E(r) = 2 V W_share, W_share = 1/4 c s^2 |xi| G beta V.
-  auto energy = [&](double r) { return 2 * V * b.energyDensity(G, stretched(L, r).s); };
+  auto energy = [&](double r) { return 2 * V * Pmb::energyDensity(b, G, stretched(L, r).s); };
   // |force on i| [N] = V |f| = V forceScale |xi+eta| (eq. 2: f = c s G beta V (xi+eta)/|xi+eta|).
   auto force = [&](double r) {
     const auto k = stretched(L, r);
