@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "bond_law.hpp"
+
 namespace floe {
 class CheckpointWriter;
 class CheckpointReader;
@@ -73,11 +75,7 @@ struct Config {
   double critical_stretch = kInf;     // s0 (eq. 4); inf: no failure
   double compressive_factor = kInf;   // |s_c| = k s0; inf: no compressive failure
   double flexural_strength = 0;       // > 0: s0 from the sheet's flexural strength [Pa] (PdModule::setup)
-  double compressive_strength = 0;    // > 0: |s_c| = sigma_c / E [Pa] instead of k s0
-  double compressiveStretch(double s0) const {  // |s_c|
-    if (compressive_strength > 0) return compressive_strength / youngs_modulus;
-    return std::isfinite(compressive_factor) && std::isfinite(s0) ? compressive_factor * s0 : kInf;
-  }
+  double compressive_strength = 0;    // > 0: |s_c| = sigma_c / E [Pa] instead of k s0 (Pmb::make)
   bool surface_correction = true;     // Madenci & Oterkus energy method
   // Stiffness factor of the bonds between a real and an embedded particle (PD-FEM coupling):
   // 1 = full bonds (the paper); 0.5 = only the real particle's half of the bond energy, since
@@ -98,12 +96,8 @@ struct Config {
   bool mixed_precision = false;
 };
 
-// Micromodulus c: 3D c = 18K/(pi delta^4), K = E/(3(1-2nu)); 2D plane stress c = 9E/(pi t delta^3).
-double micromodulus(const Config& cfg);
-// Critical stretch from the critical energy release rate G0: 3D eq. 15, 2D sqrt(4 pi G0/(9 E delta)).
-double criticalStretchFromG0(int dimension, double G0, double E, double delta);
-// From the fracture toughness K_IC: G0 = K_IC^2/E (eq. 17), then eq. 15 (3D: eq. 18).
-double criticalStretchFromKIC(int dimension, double KIC, double E, double delta);
+// The bond law of cfg (bond_law.hpp): micromodulus, critical stretch, compressive limit.
+BondLaw bondLaw(const Config& cfg);
 
 // The lattice sheet in pure cylindrical bending (a 3D model whose particles form a sheet of
 // uniform thickness, e.g. level ice): Model::sheetBending, docs/pd.md "A thin sheet in bending".
@@ -157,7 +151,7 @@ class Model {
   int stencilSize() const { return static_cast<int>(off_.size()); }
   double horizon() const { return delta_; }
   double particleVolume() const { return volume_; }
-  double micromodulus() const { return c_; }
+  double micromodulus() const { return law_.micromodulus; }
   std::size_t bytesAllocated() const;
   double bondsPerParticle() const;  // intact directed bonds per particle (now)
   // Reference position of a site.
@@ -173,7 +167,7 @@ class Model {
   // Component d of site g is integrated (a real particle, not prescribed by a boundary box).
   bool integrated(std::size_t g, int d) const { return free_mask_[g] >> d & 1u; }
   // c beta_k V / |xi_k| of offset k: the bond force density is this x G s (xi+eta)/|xi+eta| (eq. 2).
-  double bondCoefficient(int k) const { return coef_[static_cast<std::size_t>(k)]; }
+  double bondCoefficient(int k) const { return bond_[static_cast<std::size_t>(k)].stiffness; }
 
   // ---- time stepping
   double stableTimeStep() const;  // eq. 14, minimum over particles
@@ -242,6 +236,8 @@ class Model {
   bool bondIntact(std::size_t g, int k) const {
     return bits_[static_cast<std::size_t>(k >> 6) * sites_ + g] >> (k & 63) & 1;
   }
+  // bond_ from law_ and the stencil (build, setCriticalStretch).
+  void setBondConstants();
   // Surface-correction factor G of bond k of site g (1 without correction).
   double bondFactor(std::size_t g, int k) const;
   // Deformed bond k of site g at the current u (the kernel's arithmetic, outside the time loop).
@@ -259,7 +255,8 @@ class Model {
 
   Config cfg_;
   int dim_ = 3;
-  double dx_ = 0, delta_ = 0, volume_ = 0, c_ = 0, s0_ = kInf, sc_ = kInf;
+  double dx_ = 0, delta_ = 0, volume_ = 0;
+  BondLaw law_;  // the bond law (bond_law.hpp)
   int pad_ = 0;
   std::array<int, 3> n_{0, 0, 0};       // lattice sites per direction (unpadded)
   std::array<int, 3> np_{0, 0, 0};      // lattice extent (no padding: see slack_)
@@ -272,10 +269,11 @@ class Model {
   std::size_t sites_ = 0, n_particles_ = 0;
   int words_ = 0;
 
-  // Stencil (per offset k): site offset, xi, |xi|, partial volume beta, c beta V / |xi|,
-  // and 0.5 n_d^2 for the surface-correction interpolation.
+  // Stencil (per offset k): site offset, xi, |xi|, partial volume beta, 0.5 n_d^2 for the
+  // surface-correction interpolation, and the bond law's constants of the offset.
   std::vector<std::int64_t> off_;
-  std::vector<double> xi_[3], len_, beta_, coef_, half_n2_[3];
+  std::vector<double> xi_[3], len_, beta_, half_n2_[3];
+  std::vector<BondLaw::BondConstants<double>> bond_;
 
   struct Row { std::uint32_t start, length; };
   std::vector<Row> rows_;

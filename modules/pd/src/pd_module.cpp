@@ -179,9 +179,9 @@ Config parseConfig(const floe::Params& p) {
   }
   if (m.has("critical_stretch")) c.critical_stretch = m.number("critical_stretch", floe::Range::positive());
   if (m.has("fracture_energy"))
-    c.critical_stretch = criticalStretchFromG0(dim, m.number("fracture_energy", floe::Range::positive()), c.youngs_modulus, delta);
+    c.critical_stretch = Pmb::criticalStretchFromG0(dim, m.number("fracture_energy", floe::Range::positive()), c.youngs_modulus, delta);
   if (m.has("fracture_toughness"))
-    c.critical_stretch = criticalStretchFromKIC(dim, m.number("fracture_toughness", floe::Range::positive()), c.youngs_modulus, delta);
+    c.critical_stretch = Pmb::criticalStretchFromKIC(dim, m.number("fracture_toughness", floe::Range::positive()), c.youngs_modulus, delta);
   if (m.has("compressive_factor") && m.has("compressive_strength"))
     m.fail("compressive_strength", "give one of compressive_factor, compressive_strength");
   if (m.has("compressive_factor")) {

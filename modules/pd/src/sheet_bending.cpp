@@ -89,7 +89,7 @@ SheetBending Model::sheetBending() const {
       const double num = e[0] * (2 * xi_[0][k] + e[0]) + e[1] * (2 * xi_[1][k] + e[1]) + e[2] * (2 * xi_[2][k] + e[2]);
       const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
       const double s = num / (L * (r + L));  // eq. 3
-      energy += 0.25 * c_ * bondFactor(g, k) * beta_[k] * volume_ * s * s * L;  // W_i (eq. 1's energy)
+      energy += BondLaw::energyDensity(bond_[k], bondFactor(g, k), s);  // W_i (the bond law's energy, bond_law.hpp)
       smax = std::max(smax, s);
     }
   }
@@ -99,15 +99,16 @@ SheetBending Model::sheetBending() const {
   b.stiffness = 2.0 * energy * volume_ / (dx_ * dx_) / (kappa * kappa);  // 1/2 D kappa^2 per area
   b.plate_stiffness = cfg_.youngs_modulus * std::pow(b.thickness, 3) / (12.0 * (1.0 - nu * nu));
   b.stretch_per_curvature = smax / kappa;
-  if (std::isfinite(s0_))
-    b.flexural_strength = 6.0 * b.stiffness * (s0_ / b.stretch_per_curvature) / (b.thickness * b.thickness);
+  const double s0 = law_.critical_stretch;
+  if (std::isfinite(s0))
+    b.flexural_strength = 6.0 * b.stiffness * (s0 / b.stretch_per_curvature) / (b.thickness * b.thickness);
   return b;
 }
 
 void Model::setCriticalStretch(double s0) {
-  s0_ = s0;
   cfg_.critical_stretch = s0;
-  sc_ = cfg_.compressiveStretch(s0_);
+  law_ = bondLaw(cfg_);  // s0 and the compressive limit (k s0 or sigma_c / E)
+  setBondConstants();
 }
 
 }  // namespace floe::pd
