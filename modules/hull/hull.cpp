@@ -184,12 +184,7 @@ void Hull::configure(const Params& p) {
   } catch (const std::invalid_argument& e) {
     p.fail("ice", e.what());
   }
-  riska_in_.length_m = in.length_m;
-  riska_in_.breadth_m = in.breadth_m;
-  riska_in_.draft_m = in.draft_m;
-  riska_in_.stem_angle_deg = in.stem_angle_deg;
-  riska_in_.ice_thickness_m = in.ice_thickness_m;
-  riska_in_.speed_m_per_s = c_.speed;
+  shareShipAndIce(riska_in_, in);
   try {
     riska_ = riska(riska_in_);
   } catch (const std::invalid_argument& e) {

@@ -63,12 +63,7 @@ int main(int argc, char** argv) {
   }
   try {
     auto r = floe::hull::lindqvist(in);
-    rin.length_m = in.length_m;
-    rin.breadth_m = in.breadth_m;
-    rin.draft_m = in.draft_m;
-    rin.stem_angle_deg = in.stem_angle_deg;
-    rin.ice_thickness_m = in.ice_thickness_m;
-    rin.speed_m_per_s = in.speed_m_per_s;
+    floe::hull::shareShipAndIce(rin, in);
     auto rr = floe::hull::riska(rin);
     floe::json::Object o;
     o.add("lindqvist_crushing_N", r.crushing_N)

@@ -41,4 +41,13 @@ RiskaResult riska(const RiskaInput& in) {
   return r;
 }
 
+void shareShipAndIce(RiskaInput& r, const LindqvistInput& in) {
+  r.length_m = in.length_m;
+  r.breadth_m = in.breadth_m;
+  r.draft_m = in.draft_m;
+  r.stem_angle_deg = in.stem_angle_deg;
+  r.ice_thickness_m = in.ice_thickness_m;
+  r.speed_m_per_s = in.speed_m_per_s;
+}
+
 }  // namespace floe::hull

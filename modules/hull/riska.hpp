@@ -12,6 +12,8 @@
 // Validity and sources: docs/hull.md.
 #pragma once
 
+#include "lindqvist.hpp"
+
 namespace floe::hull {
 
 struct RiskaInput {
@@ -30,6 +32,10 @@ struct RiskaResult {
   double C2_N_s_per_m = 0;  // [N / (m/s)]
   double total_N = 0;       // C1 + C2 v [N]
 };
+
+// The ship and ice that Riska's formula shares with Lindqvist's (L, B, T, phi1 = the stem angle,
+// h, v) copied into r; L_bow and L_par are Riska's own and stay as r has them.
+void shareShipAndIce(RiskaInput& r, const LindqvistInput& in);
 
 // Throws std::invalid_argument for non-positive dimensions, a negative L_par or speed, or a
 // stem angle outside (0, 90] deg.

@@ -412,9 +412,13 @@ double Model::bondFactor(std::size_t g, int k) const {
 
 Model::BondGeometry Model::bondGeometry(std::size_t g, int k) const {
   const std::size_t j = g + off_[k];
+  const double e[3] = {u_[0][j] - u_[0][g], u_[1][j] - u_[1][g], u_[2][j] - u_[2][g]};
+  return bondGeometry(g, k, e);
+}
+
+Model::BondGeometry Model::bondGeometry(std::size_t g, int k, const double e[3]) const {
   BondGeometry b;
-  double e[3];
-  for (int d = 0; d < 3; ++d) { e[d] = u_[d][j] - u_[d][g]; b.p[d] = xi_[d][k] + e[d]; }
+  for (int d = 0; d < 3; ++d) b.p[d] = xi_[d][k] + e[d];
   b.L = len_[k];
   b.num = e[0] * (2 * xi_[0][k] + e[0]) + e[1] * (2 * xi_[1][k] + e[1]) + e[2] * (2 * xi_[2][k] + e[2]);
   b.r = std::sqrt(b.p[0] * b.p[0] + b.p[1] * b.p[1] + b.p[2] * b.p[2]);

@@ -250,6 +250,7 @@ class Model {
     double stretch() const { return num / (L * (r + L)); }  // eq. 3 without cancellation
   };
   BondGeometry bondGeometry(std::size_t g, int k) const;
+  BondGeometry bondGeometry(std::size_t g, int k, const double e[3]) const;  // eta = e (not u)
   std::vector<std::int64_t> latticeDescriptor() const;
   void matchMoments();  // sum_k c G beta V / |xi| over intact bonds
 

@@ -82,27 +82,25 @@ SheetBending Model::sheetBending() const {
     for (int k = 0; k < stencilSize(); ++k) {
       if (!bondIntact(g, k)) continue;
       const std::array<double, 3> xj{xg[0] + xi_[0][k], xg[1] + xi_[1][k], xg[2] + xi_[2][k]};
-      double uj[3], e[3], p[3];
+      double uj[3];
       field(xj, uj);
-      for (int d = 0; d < 3; ++d) { e[d] = uj[d] - ug[d]; p[d] = xi_[d][k] + e[d]; }
-      const double L = len_[k];
-      const double num = e[0] * (2 * xi_[0][k] + e[0]) + e[1] * (2 * xi_[1][k] + e[1]) + e[2] * (2 * xi_[2][k] + e[2]);
-      const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-      const double s = num / (L * (r + L));  // eq. 3
-      energy += BondLaw::energyDensity(bond_[k], bondFactor(g, k), s);  // W_i (the bond law's energy, bond_law.hpp)
+      const double e[3] = {uj[0] - ug[0], uj[1] - ug[1], uj[2] - ug[2]};
+      const BondGeometry b = bondGeometry(g, k, e);
+      const double s = b.stretch();  // eq. 3
+      energy += BondLaw::energyDensity(bond_[k], b.G, s);  // W_i (the bond law's energy, bond_law.hpp)
       smax = std::max(smax, s);
     }
   }
-  SheetBending b;
-  b.layers = static_cast<int>(layers);
-  b.thickness = static_cast<double>(layers) * dx_;
-  b.stiffness = 2.0 * energy * volume_ / (dx_ * dx_) / (kappa * kappa);  // 1/2 D kappa^2 per area
-  b.plate_stiffness = cfg_.youngs_modulus * std::pow(b.thickness, 3) / (12.0 * (1.0 - nu * nu));
-  b.stretch_per_curvature = smax / kappa;
+  SheetBending sb;
+  sb.layers = static_cast<int>(layers);
+  sb.thickness = static_cast<double>(layers) * dx_;
+  sb.stiffness = 2.0 * energy * volume_ / (dx_ * dx_) / (kappa * kappa);  // 1/2 D kappa^2 per area
+  sb.plate_stiffness = cfg_.youngs_modulus * std::pow(sb.thickness, 3) / (12.0 * (1.0 - nu * nu));
+  sb.stretch_per_curvature = smax / kappa;
   const double s0 = law_.critical_stretch;
   if (std::isfinite(s0))
-    b.flexural_strength = 6.0 * b.stiffness * (s0 / b.stretch_per_curvature) / (b.thickness * b.thickness);
-  return b;
+    sb.flexural_strength = 6.0 * sb.stiffness * (s0 / sb.stretch_per_curvature) / (sb.thickness * sb.thickness);
+  return sb;
 }
 
 void Model::setCriticalStretch(double s0) {
