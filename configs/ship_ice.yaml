@@ -54,7 +54,8 @@ modules:
       # bonds failing at 0.12 MPa, the ice shatters; docs/ship.md, "The ice load magnitude").
       flexural_strength: 2.96e6      # sigma_f [Pa] (Table 3)
       # The compressive limit as a stress, |s_c| = sigma_c / E: 4 sigma_f = 11.84 MPa, what these
-      # scenes had as 4 s0 with s0 = sigma_f / E (the calibrated s0 must not move it; docs/pd.md).
+      # scenes had as 4 s0 with s0 = sigma_f / E (the calibrated s0 must not move it;
+      # no independent source for it yet: docs/ship.md, "The sheet's bending strength").
       compressive_strength: 11.84e6  # [Pa]
     regions:
       - {min: [0.0, -20.0, -0.8722], max: [70.0, 20.0, 0.1278]}

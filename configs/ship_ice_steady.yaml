@@ -25,7 +25,8 @@ modules:
       # 115 kPa m^0.5 gives s0 = 1.29e-5 at this delta: the ice shatters (docs/ship.md, "load").
       flexural_strength: 2.96e6    # sigma_f [Pa] (Table 3)
       # The compressive limit as a stress, |s_c| = sigma_c / E: 4 sigma_f = 11.84 MPa, what these
-      # scenes had as 4 s0 with s0 = sigma_f / E (the calibrated s0 must not move it; docs/pd.md).
+      # scenes had as 4 s0 with s0 = sigma_f / E (the calibrated s0 must not move it;
+      # no independent source for it yet: docs/ship.md, "The sheet's bending strength").
       compressive_strength: 11.84e6  # [Pa]
     regions:
       - {min: [0.0, -20.0, -0.8722], max: [40.0, 20.0, 0.1278]}
