@@ -94,6 +94,7 @@ const std::set<std::string> kNotInAnyScene = {
     // contact.crushing_pressure is off in every shipped scene: tests/unit/pd/test_pd_crushing.cpp
     // runs it and reads the key
     "contact_max_crushing_area_m2",
+    "contact_crushed_particles",
 };
 
 // The top-level member names of a summary.json (flat object; nested values are skipped).

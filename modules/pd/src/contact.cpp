@@ -30,6 +30,10 @@ ContactOptions parseContact(const floe::Params& p) {
   c.friction = p.number("friction", c.friction, floe::Range::nonNegative());
   c.radius_factor = p.number("radius_factor", c.radius_factor, floe::Range::closed(0.05, 2.0));
   c.crushing_pressure = p.number("crushing_pressure", c.crushing_pressure, floe::Range::nonNegative());
+  c.crushing_at_contact = p.choice("crushing_failure", "bonds", {"bonds", "contact"}) == "contact";
+  if (c.crushing_at_contact && !(c.crushing_pressure > 0))
+    throw floe::ConfigError(p.keyPath("crushing_failure"), "'contact' needs a crushing_pressure > 0 (the crushing "
+                                                           "limit is then the only failure at the contact)");
   p.finish();
   return c;
 }
@@ -57,6 +61,7 @@ void ShipIce::setup(const Model& m) {
     }
   }
   if (sites_.empty()) lo_ = hi_ = {0, 0, 0};
+  crushing_now_.assign(contact.crushing_at_contact ? m.siteCount() : 0, 0);
   if (water.on) {
     zw_ = water.level;
     if (std::isnan(zw_)) {
@@ -339,12 +344,17 @@ bool ShipIce::contactPoint(const double* p, std::uint32_t t, double r, ContactPo
 // The contact law on one pair: eq. 28 (capped at the crushing force), Coulomb friction; adds the
 // force density to particle g and the reaction to the triangle's vertices.
 void ShipIce::applyContactLaw(const ContactLaw& law, const std::array<std::vector<double>, 3>& vel, std::uint32_t g,
-                              const ContactPoint& c, double* const F[3]) {
+                              std::uint32_t t, const ContactPoint& c, double* const F[3]) {
   // Eq. 28: repulsive short-range force along the outward normal [N].
   double fn = law.csh * (1 - c.dist / law.r) * V_ * V_;
   if (law.crushing_force > 0 && fn > law.crushing_force) {  // the ice at the contact crushes
     fn = law.crushing_force;
     ++crushing_;
+    if (contact.crushing_at_contact && !crushing_now_[g]) {
+      crushing_now_[g] = 1;
+      crush_sites_.push_back(g);
+      crush_tris_.push_back(t);
+    }
   }
   double Fc[3] = {fn * c.dir[0], fn * c.dir[1], fn * c.dir[2]};
   // Coulomb friction against the tangential velocity relative to the hull at Q.
@@ -406,7 +416,7 @@ void ShipIce::contactParticles(const Model& m, std::array<std::vector<double>, 3
           for (int d = 0; d < 3; ++d) ci[d] = std::clamp(static_cast<int>(std::floor((p[d] - glo[d]) / tcell_)), 0, tgn_[d] - 1);
           const std::size_t tc = ci[0] + static_cast<std::size_t>(tgn_[0]) * (ci[1] + static_cast<std::size_t>(tgn_[1]) * ci[2]);
           for (std::uint32_t w = tstart_[tc]; w < tstart_[tc + 1]; ++w)
-            if (contactPoint(p, titems_[w], law.r, c)) applyContactLaw(law, vel, g, c, F);
+            if (contactPoint(p, titems_[w], law.r, c)) applyContactLaw(law, vel, g, titems_[w], c, F);
         }
       }
 }
@@ -426,6 +436,13 @@ void ShipIce::applyContact(const Model& m, std::array<std::vector<double>, 3>& f
   const double crushing_area = V_ / (2 * law.r);
   law.crushing_force = contact.crushing_pressure * crushing_area;
 
+  if (contact.crushing_at_contact) {
+    for (std::uint32_t g : crush_sites_) crushing_now_[g] = 0;
+    prev_crush_sites_.swap(crush_sites_);
+    prev_crush_tris_.swap(crush_tris_);
+    crush_sites_.clear();
+    crush_tris_.clear();
+  }
   const std::array<double, 3> um = maxDisplacement(m);
   std::array<double, 3> ilo, ihi;  // where particles can be now (+ r)
   for (int d = 0; d < 3; ++d) {
@@ -439,6 +456,29 @@ void ShipIce::applyContact(const Model& m, std::array<std::vector<double>, 3>& f
   }
   max_candidates_ = std::max(max_candidates_, candidates_);
   max_crushing_area_ = std::max(max_crushing_area_, static_cast<double>(crushing_) * crushing_area);
+  if (contact.crushing_at_contact) findOverrun(m, law.r);
+}
+
+void ShipIce::findOverrun(const Model& m, double r) {
+  overrun_sites_.clear();
+  const auto& u = m.displacement();
+  for (std::size_t i = 0; i < prev_crush_sites_.size(); ++i) {
+    const std::uint32_t g = prev_crush_sites_[i];
+    if (crushing_now_[g]) continue;  // still crushing: its bonds stay
+    const std::uint32_t t = prev_crush_tris_[i];
+    const double* A = &hx_[3 * tris_[3 * t]];
+    const double* B = &hx_[3 * tris_[3 * t + (flip_ ? 2 : 1)]];
+    const double* C = &hx_[3 * tris_[3 * t + (flip_ ? 1 : 2)]];
+    double n[3], Q[3], w[3];
+    if (!triangleUnitNormal(A, B, C, n)) continue;
+    const auto x = m.position(g);
+    const double p[3] = {x[0] + u[0][g], x[1] + u[1][g], x[2] + u[2][g]};
+    const double s = signedPlaneDistance(p, A, n);
+    bool inside = false;
+    if (!(s <= -r) || !projectOntoTriangle(p, A, B, C, n, s, Q, w, inside) || !inside) continue;  // released
+    overrun_sites_.push_back(g);
+  }
+  overrun_total_ += static_cast<std::int64_t>(overrun_sites_.size());
 }
 
 void ShipIce::scalars(floe::Scalars& out) const {
@@ -461,6 +501,7 @@ void ShipIce::results(std::map<std::string, double>& r) const {
     r["contact_max_pair_force_N"] = max_force_;
     r["contact_particles_total"] = static_cast<double>(sites_.size());
     if (contact.crushing_pressure > 0) r["contact_max_crushing_area_m2"] = max_crushing_area_;
+    if (contact.crushing_at_contact) r["contact_crushed_particles"] = static_cast<double>(overrun_total_);
   }
 }
 
@@ -482,6 +523,16 @@ void ShipIce::saveState(floe::CheckpointWriter& w) const {
   w.put("ship_hull_normals", tn_);
   w.integer("ship_crushing_pairs", crushing_);
   w.scalar("ship_max_crushing_area_m2", max_crushing_area_);
+  if (contact.crushing_at_contact) {
+    const std::vector<std::int64_t> sites(crush_sites_.begin(), crush_sites_.end());
+    const std::vector<std::int64_t> tris(crush_tris_.begin(), crush_tris_.end());
+    w.integer("ship_crushing_sites_count", static_cast<std::int64_t>(sites.size()));
+    if (!sites.empty()) {
+      w.put("ship_crushing_sites", sites);
+      w.put("ship_crushing_triangles", tris);
+    }
+    w.integer("ship_crushed_particles", overrun_total_);
+  }
 }
 
 void ShipIce::restoreState(const floe::CheckpointReader& r) {
@@ -513,6 +564,23 @@ void ShipIce::restoreState(const floe::CheckpointReader& r) {
   if (crushing.has("ship_crushing_pairs")) {  // checkpoints written before the crushing limit have none
     crushing_ = crushing.integer("ship_crushing_pairs");
     max_crushing_area_ = crushing.scalar("ship_max_crushing_area_m2");
+  }
+  crush_sites_.clear();
+  crush_tris_.clear();
+  overrun_total_ = 0;
+  if (contact.crushing_at_contact) {
+    if (!r.has("ship_crushing_sites_count"))
+      throw std::runtime_error("pd: the checkpoint was written without crushing_failure: contact, this scene has it");
+    const auto n = static_cast<std::size_t>(r.integer("ship_crushing_sites_count"));
+    if (n > 0) {
+      for (std::int64_t g : r.ints("ship_crushing_sites")) crush_sites_.push_back(static_cast<std::uint32_t>(g));
+      for (std::int64_t t : r.ints("ship_crushing_triangles")) crush_tris_.push_back(static_cast<std::uint32_t>(t));
+    }
+    if (crush_sites_.size() != n || crush_tris_.size() != n)
+      throw std::runtime_error("pd: checkpoint's crushing sites are inconsistent");
+    overrun_total_ = r.integer("ship_crushed_particles");
+    std::fill(crushing_now_.begin(), crushing_now_.end(), 0);
+    for (std::uint32_t g : crush_sites_) crushing_now_.at(g) = 1;
   }
 }
 

@@ -53,6 +53,12 @@ struct ContactOptions {
   // so the hull's load while the ice crushes is crushing_pressure times the hull area inside the
   // ice, whatever dx is. Particles the hull overruns (s < -r) are crushed ice: no force.
   double crushing_pressure = 0.0;  // [Pa]
+  // What fails at the contact (with crushing_pressure > 0). false (`crushing_failure: bonds`,
+  // default): the contacted particles' bonds fail by the bond law, as anywhere. true (`contact`):
+  // a particle at the crushing limit keeps its bonds (crushing is its only failure) until the
+  // hull overruns it (its centre passes r behind the face that crushed it); then it is crushed
+  // ice: all its bonds break (Model::setUnbreakable, Model::crushParticles).
+  bool crushing_at_contact = false;
 };
 
 WaterOptions parseWater(const floe::Params& p);
@@ -81,6 +87,10 @@ class ShipIce {
   void results(std::map<std::string, double>& r) const;
   double waterLevel() const { return zw_; }
   std::int64_t contactPairs() const { return contacts_; }  // of the last step
+  // `crushing_failure: contact`: the sites at the crushing limit in the last step (their bonds
+  // do not fail in the next) and those the hull overran in it (to be crushed).
+  const std::vector<std::uint32_t>& crushingSites() const { return crush_sites_; }
+  const std::vector<std::uint32_t>& overrunSites() const { return overrun_sites_; }
   // Restart: hull positions and velocities, reactions, diagnostics (after adoptHull/setDt).
   void saveState(floe::CheckpointWriter& w) const;
   void restoreState(const floe::CheckpointReader& r);
@@ -112,7 +122,10 @@ class ShipIce {
                         const std::array<double, 3>& ghi);
   bool contactPoint(const double* p, std::uint32_t t, double r, ContactPoint& c) const;
   void applyContactLaw(const ContactLaw& law, const std::array<std::vector<double>, 3>& vel, std::uint32_t g,
-                       const ContactPoint& c, double* const F[3]);
+                       std::uint32_t t, const ContactPoint& c, double* const F[3]);
+  // `crushing_failure: contact`: the last step's crushing sites not at the limit now that lie
+  // r or more behind the face that crushed them (projection inside it) become overrun_sites_.
+  void findOverrun(const Model& m, double r);
 
   double dx_ = 0, V_ = 0, rho_ = 0, c_ = 0, dt_ = 0;
   double zw_ = std::numeric_limits<double>::quiet_NaN();
@@ -147,6 +160,12 @@ class ShipIce {
   double max_force_ = 0;
   std::int64_t crushing_ = 0;       // pairs at the crushing limit, last step
   double max_crushing_area_ = 0;    // largest crushing area over the run [m^2]
+  // `crushing_failure: contact`: sites at the crushing limit (this step) and the triangle that
+  // crushed each; those of the step before; the overrun sites of this step; per site 1 = at
+  // the limit this step (allocated on first use).
+  std::vector<std::uint32_t> crush_sites_, crush_tris_, prev_crush_sites_, prev_crush_tris_, overrun_sites_;
+  std::vector<std::uint8_t> crushing_now_;
+  std::int64_t overrun_total_ = 0;  // particles crushed by overrun over the run
 };
 
 }  // namespace floe::pd

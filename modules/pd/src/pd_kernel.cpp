@@ -186,6 +186,10 @@ void Model::forceKernel() {
   const int nrows = static_cast<int>(rows_.size());
   const std::uint64_t* row_active = row_active_.data();
   const int words = words_;
+  // Crushing at the contact (setUnbreakable): rows with a bond to an unbreakable site take the
+  // checked path; every other row the unchanged one.
+  const std::uint8_t* row_unbreakable = unbreakable_sites_.empty() ? nullptr : row_unbreakable_.data();
+  const std::uint8_t* unbreakable = row_unbreakable ? unbreakable_.data() : nullptr;
 
 #pragma omp parallel for schedule(static)
   for (int r = 0; r < nrows; ++r) {
@@ -204,11 +208,14 @@ void Model::forceKernel() {
     double e = 0;
     std::int64_t nb = 0;
     const std::uint64_t* active = row_active + static_cast<std::size_t>(r) * words;
-    // One offset k over the row (the general path).
-    auto single = [&](int k) __attribute__((always_inline)) {
+    // One offset k over the row (the general path). kUnbreakable: a bond with an unbreakable end
+    // (either) does not fail.
+    auto single = [&](int k, auto checked) __attribute__((always_inline)) {
+      constexpr bool kUnbreakable = decltype(checked)::value;
       const BondConst<R>& b = bcs[k];
       std::uint64_t* __restrict bw = bits + static_cast<std::size_t>(k >> 6) * S + g0;
       const std::int64_t o = b.o;
+      const std::uint8_t* __restrict ub = kUnbreakable ? unbreakable + g0 : nullptr;
 #pragma omp simd reduction(+ : e, nb)
       for (int i = 0; i < n; ++i) {
         const Bond<R, k3D, kCorrection> d(b, uxi[i + o] - uxi[i], uyi[i + o] - uyi[i], k3D ? uzi[i + o] - uzi[i] : 0.0,
@@ -217,7 +224,9 @@ void Model::forceKernel() {
                                           kCorrection && k3D ? gzi[i] + gzi[i + o] : 0.0);
         const std::uint64_t m = bw[i];
         const bool had = (m & b.bit) != 0;
-        const bool brk = had & d.out;
+        bool out = d.out;
+        if constexpr (kUnbreakable) out = out & ((ub[i] | ub[i + o]) == 0);
+        const bool brk = had & out;
         const bool alive = had & !brk;
         bw[i] = brk ? (m & ~b.bit) : m;
         const double fs = ifAlive<R>(alive, d.fs);
@@ -234,6 +243,16 @@ void Model::forceKernel() {
         nb += brk ? 1 : 0;
       }
     };
+    if (row_unbreakable && row_unbreakable[r]) {
+      for (int q = 0; q < ngroups; ++q) {
+        const std::uint64_t word = active[groups[q].begin >> 6];
+        for (int k = groups[q].begin; k < groups[q].end; ++k)
+          if (word >> (k & 63) & 1) single(k, std::true_type{});
+      }
+      row_e[r] = e;
+      row_broken[r] = nb;
+      continue;
+    }
     for (int q = 0; q < ngroups; ++q) {
       const int kb = groups[q].begin, ke = groups[q].end;
       const std::uint64_t word = active[kb >> 6];
@@ -247,7 +266,7 @@ void Model::forceKernel() {
         continue;
       }
       for (int k = kb; k < ke; ++k)
-        if (word >> (k & 63) & 1) single(k);
+        if (word >> (k & 63) & 1) single(k, std::false_type{});
     }
     row_e[r] = e;
     row_broken[r] = nb;

@@ -672,3 +672,70 @@ void Model::embeddedForce(double* values) const {
 }
 
 }  // namespace floe::pd
+
+namespace floe::pd {
+
+// Crushing at the contact (contact.hpp, `crushing_failure: contact`). The kernel takes the
+// checked path (forceKernel, `unbreakable`) only in rows flagged here: a row holding an
+// unbreakable site, or a site whose bond k reaches one (g - off_k).
+void Model::setUnbreakable(const std::vector<std::uint32_t>& sites) {
+  if (unbreakable_.empty() && sites.empty()) return;
+  if (unbreakable_.empty()) {
+    unbreakable_.assign(sites_, 0);
+    row_unbreakable_.assign(rows_.size(), 0);
+    site_row_.assign(sites_, ~std::uint32_t{0});
+    for (std::size_t r = 0; r < rows_.size(); ++r)
+      for (std::uint32_t i = 0; i < rows_[r].length; ++i) site_row_[rows_[r].start + i] = static_cast<std::uint32_t>(r);
+  }
+  for (std::uint32_t g : unbreakable_sites_) unbreakable_[g] = 0;
+  for (std::uint32_t r : unbreakable_rows_) row_unbreakable_[r] = 0;
+  unbreakable_sites_.clear();
+  unbreakable_rows_.clear();
+  auto flagRow = [&](std::size_t g) {
+    const std::uint32_t r = site_row_[g];
+    if (r == ~std::uint32_t{0} || row_unbreakable_[r]) return;
+    row_unbreakable_[r] = 1;
+    unbreakable_rows_.push_back(r);
+  };
+  const int K = stencilSize();
+  for (std::uint32_t g : sites) {
+    if (g >= sites_ || !exists_[g] || unbreakable_[g]) continue;
+    unbreakable_[g] = 1;
+    unbreakable_sites_.push_back(g);
+    flagRow(g);
+    for (int k = 0; k < K; ++k) {
+      const std::int64_t h = static_cast<std::int64_t>(g) - off_[k];
+      if (h >= 0 && static_cast<std::size_t>(h) < sites_ && exists_[h]) flagRow(static_cast<std::size_t>(h));
+    }
+  }
+}
+
+std::int64_t Model::crushParticles(const std::vector<std::uint32_t>& sites) {
+  if (sites.empty()) return 0;
+  const int K = stencilSize();
+  if (opposite_.empty()) {
+    opposite_.assign(K, -1);
+    for (int k = 0; k < K; ++k)
+      for (int j = 0; j < K; ++j)
+        if (off_[j] == -off_[k]) opposite_[k] = j;
+  }
+  std::int64_t n = 0;
+  for (std::uint32_t g : sites) {
+    if (g >= sites_) continue;
+    for (int k = 0; k < K; ++k) {
+      if (!bondIntact(g, k)) continue;
+      bits_[static_cast<std::size_t>(k >> 6) * sites_ + g] &= ~(std::uint64_t{1} << (k & 63));
+      ++n;
+      const int j = opposite_[k];
+      const std::size_t h = g + off_[k];
+      if (j >= 0 && bondIntact(h, j)) {
+        bits_[static_cast<std::size_t>(j >> 6) * sites_ + h] &= ~(std::uint64_t{1} << (j & 63));
+        ++n;
+      }
+    }
+  }
+  sums_.broken += n;
+  return n;
+}
+
+}  // namespace floe::pd

@@ -224,6 +224,13 @@ class Model {
   SheetBending sheetBending() const;
   // s0 (and the compressive limit k s0) after build: `flexural_strength` (pd_module.cpp).
   void setCriticalStretch(double s0);
+  // ---- crushing at the contact (`contact.crushing_failure: contact`, contact.hpp)
+  // The bonds of these sites (both ends' tests) do not fail in the following steps, until the
+  // next call: the particles in crushing contact, whose only failure is the crushing. Empty: none.
+  void setUnbreakable(const std::vector<std::uint32_t>& sites);
+  // Breaks every intact bond of each site (the particles the hull has overrun while crushing
+  // them). Returns the directed bonds broken; they count in this step's sums().broken.
+  std::int64_t crushParticles(const std::vector<std::uint32_t>& sites);
   // Computes f at the current u without integrating (for tests / diagnostics).
   void computeForces(bool energy);
 
@@ -322,6 +329,13 @@ class Model {
   PhaseTimes phase_;
   std::int64_t initial_intact_ = 0;
   bool first_step_ = true;
+
+  // Crushing at the contact (setUnbreakable, crushParticles): per site 1 = its bonds do not
+  // fail; per row 1 = a bond of the row has an unbreakable end (the kernel's checked path);
+  // the sites and rows set; per site its row; per offset k the offset -k. Allocated on first use.
+  std::vector<std::uint8_t> unbreakable_, row_unbreakable_;
+  std::vector<std::uint32_t> unbreakable_sites_, unbreakable_rows_, site_row_;
+  std::vector<int> opposite_;
 };
 
 }  // namespace floe::pd

@@ -263,7 +263,7 @@ floe::Description PdModule::describe() const {
                "floe_count", "floe_median_length_m", "breaking_length_m",
                "critical_stretch", "sheet_bending_stiffness_ratio", "sheet_flexural_strength_Pa",
                "water_level_m", "contact_max_candidates", "contact_max_pair_force_N", "contact_particles_total",
-               "contact_max_crushing_area_m2",
+               "contact_max_crushing_area_m2", "contact_crushed_particles",
                "short_range_max_pairs", "short_range_max_pair_force_N", "short_range_max_contacts_per_particle",
                "water_flow_max_iterations", "water_flow_max_pressure_Pa", "water_flow_grid_cells",
                "force_wall_s", "update_wall_s", "short_range_wall_s", "contact_wall_s", "water_flow_wall_s", "guard_wall_s"};
@@ -493,6 +493,10 @@ void PdModule::advance(const floe::StepInfo& step) {
     g = global;
   }
   model_.step(step.step, step.dt, g);
+  if (ship_.contact.crushing_at_contact) {  // contact.hpp: crushing as the only failure at the contact
+    model_.crushParticles(ship_.overrunSites());
+    model_.setUnbreakable(ship_.crushingSites());
+  }
   steps_ = step.step + 1;
   const auto t0 = std::chrono::steady_clock::now();
   checkGuards(step);
@@ -714,6 +718,7 @@ void PdModule::restoreCheckpoint(const std::string& path) {
   floe::CheckpointReader r(path, "floe-pd");
   model_.restoreState(r, path);
   ship_.restoreState(r);
+  if (ship_.contact.crushing_at_contact) model_.setUnbreakable(ship_.crushingSites());
   short_range_.restoreState(r);
   floes_.restoreState(r);
   flow_.restoreState(r);

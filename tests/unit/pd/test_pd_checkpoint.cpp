@@ -170,7 +170,8 @@ std::string readText(const std::string& path) {
 
 // Uninterrupted 0..N with a checkpoint at k, then a fresh module restored at k and run to N.
 void checkRestart(const std::string& tag, const Scene& s, std::uint64_t N, std::uint64_t k, std::uint64_t every,
-                  std::int64_t* broken_at_k = nullptr, std::int64_t* broken_at_n = nullptr) {
+                  std::int64_t* broken_at_k = nullptr, std::int64_t* broken_at_n = nullptr,
+                  std::map<std::string, double>* final_out = nullptr) {
   const fs::path root = floe::test::tempDir("pd-checkpoint-" + tag);
   fs::create_directories(root / "a");
   const std::string ckpt = (root / "pd_step.ckpt.h5").string();
@@ -186,6 +187,7 @@ void checkRestart(const std::string& tag, const Scene& s, std::uint64_t N, std::
     collect(m, a);
   }
   if (broken_at_n) *broken_at_n = a.broken;
+  if (final_out) *final_out = a.final;
   // The restarted run finds the output directory as the first run left it (outputs past k
   // included: resume drops them and writes them again).
   fs::copy(root / "a", root / "b", fs::copy_options::recursive);
@@ -248,6 +250,22 @@ TEST_CASE("PD checkpoint: floating sheet hit by a hull (water, contact, fracture
   std::printf("ship restart: broken bonds %lld at the checkpoint (step 250), %lld at step 500\n",
               static_cast<long long>(at_k), static_cast<long long>(at_n));
   CHECK(at_n > 0);
+}
+
+TEST_CASE("PD checkpoint: crushing at the contact (crushing_failure: contact) restarts bitwise", "[pd][checkpoint]") {
+  // The particles at the crushing limit at the checkpoint keep their bonds after the restart, and
+  // those overrun after it are crushed as in the uninterrupted run.
+  std::string yaml = kShipYaml;
+  const std::string from = "contact: {csh_factor: 5, friction: 0.15, radius_factor: 0.5}";
+  REQUIRE(yaml.find(from) != std::string::npos);
+  yaml.replace(yaml.find(from), from.size(),
+               "contact: {csh_factor: 5, friction: 0.15, radius_factor: 0.5, crushing_pressure: 1.0e6, "
+               "crushing_failure: contact}");
+  std::map<std::string, double> final;
+  checkRestart("crushing", {yaml, true}, 500, 250, 50, nullptr, nullptr, &final);
+  REQUIRE(final.count("contact_crushed_particles") == 1);
+  std::printf("crushing restart: %.0f particles crushed by step 500\n", final["contact_crushed_particles"]);
+  CHECK(final["contact_crushed_particles"] > 0);
 }
 
 TEST_CASE("PD checkpoint of another resolution is refused with a clear message", "[pd][checkpoint]") {

@@ -27,17 +27,21 @@ constexpr double kPressure = 2.0e6;  // [Pa]
 constexpr double kWidth = 1.0, kThickness = 0.5, kLength = 1.5;
 constexpr double kSpeed = 2.0;  // [m/s] in +x
 
-std::string blockYaml(double dx, double crushing_pressure) {
+// critical_stretch 0.05: no bond fails in these tests unless stated; failure "bonds" or "contact"
+// (contact.crushing_failure).
+std::string blockYaml(double dx, double crushing_pressure, double critical_stretch = 0.05,
+                      const char* failure = "bonds") {
   char buf[1024];
   std::snprintf(buf, sizeof buf, R"(dimension: 3
 dx: %.17g
 threads: 1
-material: {youngs_modulus: 6.83e9, poissons_ratio: 0.25, density: 894, critical_stretch: 0.05}
+material: {youngs_modulus: 6.83e9, poissons_ratio: 0.25, density: 894, critical_stretch: %.17g}
 regions: [{min: [0.0, 0.0, 0.0], max: [%.17g, %.17g, %.17g]}]
 boundary: [{min: [%.17g, 0.0, 0.0], max: [%.17g, %.17g, %.17g], type: fixed}]
-contact: {csh_factor: 5, friction: 0, radius_factor: 0.5, crushing_pressure: %.17g}
+contact: {csh_factor: 5, friction: 0, radius_factor: 0.5, crushing_pressure: %.17g, crushing_failure: %s}
 )",
-                dx, kLength, kWidth, kThickness, kLength - 0.25, kLength, kWidth, kThickness, crushing_pressure);
+                dx, critical_stretch, kLength, kWidth, kThickness, kLength - 0.25, kLength, kWidth, kThickness,
+                crushing_pressure, failure);
   return buf;
 }
 
@@ -58,13 +62,17 @@ struct Load {
   double fx = 0, fz = 0;  // time averages on the ice over the window [N]
   double area = 0;        // time-averaged crushing area [m^2]
   double max_area = 0;    // summary key contact_max_crushing_area_m2
+  double crushed = -1;    // summary key contact_crushed_particles (crushing_failure: contact)
+  double broken = 0;      // summary key broken_bonds
 };
 
 // Drives the face into the block until it is `depth` into the ice at z = 0; averages over the last
 // `window` metres of travel (the face then is inside the whole thickness).
-Load crush(double dx, double alpha_deg, double crushing_pressure, double depth = 0.5, double window = 0.3) {
+Load crush(double dx, double alpha_deg, double crushing_pressure, double depth = 0.5, double window = 0.3,
+           double critical_stretch = 0.05, const char* failure = "bonds") {
   floe::pd::PdModule m;
-  m.configure(floe::Params(floe::parseYaml(blockYaml(dx, crushing_pressure), "test"), "modules.pd"));
+  m.configure(floe::Params(floe::parseYaml(blockYaml(dx, crushing_pressure, critical_stretch, failure), "test"),
+                           "modules.pd"));
   m.setup();
   InclinedBox box;
   box.tan_alpha = std::tan(alpha_deg * M_PI / 180.0);
@@ -111,6 +119,14 @@ Load crush(double dx, double alpha_deg, double crushing_pressure, double depth =
     REQUIRE(r.count("contact_max_crushing_area_m2") == 1);
     l.max_area = r["contact_max_crushing_area_m2"];
   }
+  if (std::string(failure) == "contact") {
+    REQUIRE(r.count("contact_crushed_particles") == 1);
+    l.crushed = r["contact_crushed_particles"];
+  } else {
+    CHECK(r.count("contact_crushed_particles") == 0);
+  }
+  REQUIRE(r.count("broken_bonds") == 1);
+  l.broken = r["broken_bonds"];
   return l;
 }
 
@@ -158,4 +174,45 @@ TEST_CASE("crushing at the contact: without crushing_pressure the contact is eq.
   const Load capped = crush(0.125, 0.0, kPressure, 0.1, 0.05);
   std::printf("crushing limit: Fx %.4g N at 0.05-0.1 m (p w h %.4g N)\n", capped.fx, kPressure * kWidth * kThickness);
   CHECK(std::abs(capped.fx / (kPressure * kWidth * kThickness) - 1) < 0.05);
+}
+
+TEST_CASE("crushing at the contact: with crushing_failure: contact the crushed ice is the swept volume, at p over "
+          "the face",
+          "[pd][contact][crushing]") {
+  // A vertical face 0.3 m into the block at p = 2 MPa, with the bonds of the 2-layer sheet
+  // (s0 = 1.02e-3, from modules.pd.flexural_strength). With crushing as the only failure at the
+  // contact, the load is p w h (statics, above) at either dx, and a particle is crushed (all its
+  // bonds broken) once the face has passed its centre by r = dx / 2: the layers of particles with
+  // centres (i + 1/2) dx <= d - r, i.e. floor(d / dx) layers of (w / dx)(h / dx) particles
+  // (d = 0.3 m lies 0.4 dx and 0.8 dx from a threshold at dx = 0.125 and 0.0625 m).
+  // With the 4-layer sheet's s0 = 3.67e-4 (s0 E = 2.5 MPa) the block itself fails under the
+  // stress waves of the 2 m/s impact (at dx = 0.0625 m, 2 MPa; at 3.5 MPa at either dx, with
+  // either crushing_failure; measured 2026-12-17), which this test is not about.
+  const double p = 2.0e6, s0 = 1.0218e-3, depth = 0.3;
+  const double fx_ref = p * kWidth * kThickness;
+  std::vector<double> fx;
+  for (double dx : {0.125, 0.0625}) {
+    const Load l = crush(dx, 0.0, p, depth, 0.15, s0, "contact");
+    const double layers = std::floor(depth / dx + 1e-9);
+    const double crushed_ref = layers * std::round(kWidth / dx) * std::round(kThickness / dx);
+    std::printf("crushing_failure contact, dx %.4g m: Fx %.4g N (p w h %.4g, %+.2f %%), crushed %.0f (ref %.0f), "
+                "broken bonds %.0f\n",
+                dx, l.fx, fx_ref, 100 * (l.fx / fx_ref - 1), l.crushed, crushed_ref, l.broken);
+    INFO("dx " << dx << ": Fx " << l.fx << " crushed " << l.crushed);
+    // Tolerance 5 %: as above, plus the contacted particles, which now keep their bonds, ride
+    // with the face a little longer before it overruns them (measured 2026-12-17: +3.0 % at
+    // dx = 0.125 m).
+    CHECK(std::abs(l.fx / fx_ref - 1) < 0.05);
+    CHECK(l.crushed == crushed_ref);
+    CHECK(l.broken > 0);
+    fx.push_back(l.fx);
+  }
+  CHECK(std::abs(fx[1] / fx[0] - 1) < 0.03);
+}
+
+TEST_CASE("crushing at the contact: crushing_failure: contact needs a crushing_pressure", "[pd][contact][crushing]") {
+  floe::pd::PdModule m;
+  CHECK_THROWS_WITH(m.configure(floe::Params(floe::parseYaml(blockYaml(0.125, 0.0, 0.05, "contact"), "test"),
+                                             "modules.pd")),
+                    Catch::Contains("modules.pd.contact.crushing_failure") && Catch::Contains("crushing_pressure > 0"));
 }
