@@ -77,6 +77,8 @@ add('pd_region_scalar', rep(PD, "      - {min: [0, 0], max: [0.01, 0.01]}\n", " 
 add('fem_divisions_string', rep(FEM, "divisions: [8, 2, 2]", "divisions: eight"), 'modules.fem.mesh.divisions', 'mesh:')
 add('time_force_dt_word', rep(PD, "  steps: 10\n", "  steps: 10\n  force_dt: perhaps\n"), 'time.force_dt: must be', 'force_dt:')
 add('fem_element_unknown', rep(FEM, "element: hex8", "element: tet4"), 'modules.fem.element: must be one of', 'element:')
+add('pd_crushing_failure_without_pressure', rep(PD, "    dx: 1.0e-3\n", "    dx: 1.0e-3\n    contact: {crushing_failure: contact}\n"),
+    "modules.pd.contact.crushing_failure: 'contact' needs a crushing_pressure > 0", 'contact:')
 # --- zero, negative, NaN, Inf
 add('pd_dx_zero', rep(PD, "dx: 1.0e-3", "dx: 0"), 'modules.pd.dx: must be > 0', 'dx: 0')
 add('pd_dx_negative', rep(PD, "dx: 1.0e-3", "dx: -1.0e-3"), 'modules.pd.dx: must be > 0', 'dx: -')
