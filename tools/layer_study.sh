@@ -8,7 +8,8 @@
 # Environment: LAWS (default "flexural sigma_over_E"), DXS (default "0.5 0.25"), SETS (more --set
 # arguments for every run, e.g. SETS="--set modules.pd.contact.crushing_pressure=2.8e6"), JOBS
 # (runs at once, default 1; with 2, give each one thread: SETS="--set modules.pd.threads=1"),
-# LENGTH (the cut's length in x, default 20 m; its far edge is fixed).
+# LENGTH (the cut's length in x, default 20 m; its far edge is fixed), HALF_WIDTH (the cut's half
+# width in y, default 6 m; its side edges are fixed), END (the simulated time, default 3 s).
 set -euo pipefail
 out=${1:?usage: tools/layer_study.sh OUT_DIR [FLOE_BINARY]}
 floe=${2:-build/bin/floe}
@@ -21,15 +22,17 @@ laws=${LAWS:-flexural sigma_over_E}
 dxs=${DXS:-0.5 0.25}
 jobs=${JOBS:-1}
 length=${LENGTH:-20}
+hw=${HALF_WIDTH:-6}
+end=${END:-3.0}
 for law in $laws; do
   for dx in $dxs; do
     d=$(python3 -c "print(3 * $dx)")
     run="$out/${law}_dx$dx"
     rm -rf "$run"
     "$floe" run "$out/$law.yaml" --out "$run" --quiet --set modules.pd.dx=$dx \
-      --set "modules.pd.regions=[{min: [0.0, -6.0, -0.8722], max: [$length, 6.0, 0.1278]}]" \
-      --set "modules.pd.boundary=[{min: [$(python3 -c "print($length - $d)"), -6.0, -0.8722], max: [$length, 6.0, 0.1278], type: fixed}, {min: [0.0, -6.0, -0.8722], max: [$length, $(python3 -c "print(-6 + $d)"), 0.1278], type: fixed}, {min: [0.0, $(python3 -c "print(6 - $d)"), -0.8722], max: [$length, 6.0, 0.1278], type: fixed}]" \
-      --set time.end=3.0 --set output.fields=0 ${SETS:-} &
+      --set "modules.pd.regions=[{min: [0.0, -$hw, -0.8722], max: [$length, $hw, 0.1278]}]" \
+      --set "modules.pd.boundary=[{min: [$(python3 -c "print($length - $d)"), -$hw, -0.8722], max: [$length, $hw, 0.1278], type: fixed}, {min: [0.0, -$hw, -0.8722], max: [$length, $(python3 -c "print(-$hw + $d)"), 0.1278], type: fixed}, {min: [0.0, $(python3 -c "print($hw - $d)"), -0.8722], max: [$length, $hw, 0.1278], type: fixed}]" \
+      --set time.end=$end --set output.fields=0 ${SETS:-} &
     while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n; done
   done
 done

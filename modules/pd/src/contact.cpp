@@ -350,11 +350,11 @@ void ShipIce::applyContactLaw(const ContactLaw& law, const std::array<std::vecto
   if (law.crushing_force > 0 && fn > law.crushing_force) {  // the ice at the contact crushes
     fn = law.crushing_force;
     ++crushing_;
-    if (contact.crushing_at_contact && !crushing_now_[g]) {
-      crushing_now_[g] = 1;
-      crush_sites_.push_back(g);
-      crush_tris_.push_back(t);
-    }
+  }
+  if (contact.crushing_at_contact && !crushing_now_[g]) {  // its bonds hold until it is overrun
+    crushing_now_[g] = 1;
+    crush_sites_.push_back(g);
+    crush_tris_.push_back(t);
   }
   double Fc[3] = {fn * c.dir[0], fn * c.dir[1], fn * c.dir[2]};
   // Coulomb friction against the tangential velocity relative to the hull at Q.
@@ -464,7 +464,7 @@ void ShipIce::findOverrun(const Model& m, double r) {
   const auto& u = m.displacement();
   for (std::size_t i = 0; i < prev_crush_sites_.size(); ++i) {
     const std::uint32_t g = prev_crush_sites_[i];
-    if (crushing_now_[g]) continue;  // still crushing: its bonds stay
+    if (crushing_now_[g]) continue;  // still in contact: its bonds stay
     const std::uint32_t t = prev_crush_tris_[i];
     const double* A = &hx_[3 * tris_[3 * t]];
     const double* B = &hx_[3 * tris_[3 * t + (flip_ ? 2 : 1)]];

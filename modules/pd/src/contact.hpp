@@ -55,9 +55,9 @@ struct ContactOptions {
   double crushing_pressure = 0.0;  // [Pa]
   // What fails at the contact (with crushing_pressure > 0). false (`crushing_failure: bonds`,
   // default): the contacted particles' bonds fail by the bond law, as anywhere. true (`contact`):
-  // a particle at the crushing limit keeps its bonds (crushing is its only failure) until the
-  // hull overruns it (its centre passes r behind the face that crushed it); then it is crushed
-  // ice: all its bonds break (Model::setUnbreakable, Model::crushParticles).
+  // a particle in contact with the hull keeps its bonds (the crushing limit is its only failure)
+  // until the hull overruns it (its centre passes r behind the face it touched); then it is
+  // crushed ice: all its bonds break (Model::setUnbreakable, Model::crushParticles).
   bool crushing_at_contact = false;
 };
 
@@ -87,8 +87,8 @@ class ShipIce {
   void results(std::map<std::string, double>& r) const;
   double waterLevel() const { return zw_; }
   std::int64_t contactPairs() const { return contacts_; }  // of the last step
-  // `crushing_failure: contact`: the sites at the crushing limit in the last step (their bonds
-  // do not fail in the next) and those the hull overran in it (to be crushed).
+  // `crushing_failure: contact`: the sites in contact in the last step (their bonds do not
+  // fail in the next) and those the hull overran in it (to be crushed).
   const std::vector<std::uint32_t>& crushingSites() const { return crush_sites_; }
   const std::vector<std::uint32_t>& overrunSites() const { return overrun_sites_; }
   // Restart: hull positions and velocities, reactions, diagnostics (after adoptHull/setDt).
@@ -123,8 +123,8 @@ class ShipIce {
   bool contactPoint(const double* p, std::uint32_t t, double r, ContactPoint& c) const;
   void applyContactLaw(const ContactLaw& law, const std::array<std::vector<double>, 3>& vel, std::uint32_t g,
                        std::uint32_t t, const ContactPoint& c, double* const F[3]);
-  // `crushing_failure: contact`: the last step's crushing sites not at the limit now that lie
-  // r or more behind the face that crushed them (projection inside it) become overrun_sites_.
+  // `crushing_failure: contact`: the last step's contact sites not in contact now that lie r or
+  // more behind the face they touched (projection inside it) become overrun_sites_.
   void findOverrun(const Model& m, double r);
 
   double dx_ = 0, V_ = 0, rho_ = 0, c_ = 0, dt_ = 0;
@@ -160,9 +160,8 @@ class ShipIce {
   double max_force_ = 0;
   std::int64_t crushing_ = 0;       // pairs at the crushing limit, last step
   double max_crushing_area_ = 0;    // largest crushing area over the run [m^2]
-  // `crushing_failure: contact`: sites at the crushing limit (this step) and the triangle that
-  // crushed each; those of the step before; the overrun sites of this step; per site 1 = at
-  // the limit this step (allocated on first use).
+  // `crushing_failure: contact`: the sites in contact (this step) and a triangle each touched;
+  // those of the step before; the overrun sites of this step; per site 1 = in contact this step.
   std::vector<std::uint32_t> crush_sites_, crush_tris_, prev_crush_sites_, prev_crush_tris_, overrun_sites_;
   std::vector<std::uint8_t> crushing_now_;
   std::int64_t overrun_total_ = 0;  // particles crushed by overrun over the run

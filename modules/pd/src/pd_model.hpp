@@ -226,7 +226,7 @@ class Model {
   void setCriticalStretch(double s0);
   // ---- crushing at the contact (`contact.crushing_failure: contact`, contact.hpp)
   // The bonds of these sites (both ends' tests) do not fail in the following steps, until the
-  // next call: the particles in crushing contact, whose only failure is the crushing. Empty: none.
+  // next call: the particles in contact with the hull, whose only failure is the crushing. Empty: none.
   void setUnbreakable(const std::vector<std::uint32_t>& sites);
   // Breaks every intact bond of each site (the particles the hull has overrun while crushing
   // them). Returns the directed bonds broken; they count in this step's sums().broken.
