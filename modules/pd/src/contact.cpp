@@ -62,6 +62,7 @@ void ShipIce::setup(const Model& m) {
   }
   if (sites_.empty()) lo_ = hi_ = {0, 0, 0};
   crushing_now_.assign(contact.crushing_at_contact ? m.siteCount() : 0, 0);
+  crushing_area_ = V_ / (2 * (contact.radius_factor * dx_));  // as applyContact forms it
   if (water.on) {
     zw_ = water.level;
     if (std::isnan(zw_)) {
@@ -433,8 +434,8 @@ void ShipIce::applyContact(const Model& m, std::array<std::vector<double>, 3>& f
   law.mu = contact.friction;
   law.mass = rho_ * V_;
   // The crushing limit per particle: the pressure over its share V / (2r) of the hull surface.
-  const double crushing_area = V_ / (2 * law.r);
-  law.crushing_force = contact.crushing_pressure * crushing_area;
+  crushing_area_ = V_ / (2 * law.r);
+  law.crushing_force = contact.crushing_pressure * crushing_area_;
 
   if (contact.crushing_at_contact) {
     for (std::uint32_t g : crush_sites_) crushing_now_[g] = 0;
@@ -455,7 +456,7 @@ void ShipIce::applyContact(const Model& m, std::array<std::vector<double>, 3>& f
     contactParticles(m, f, law, um, glo, ghi);
   }
   max_candidates_ = std::max(max_candidates_, candidates_);
-  max_crushing_area_ = std::max(max_crushing_area_, static_cast<double>(crushing_) * crushing_area);
+  max_crushing_area_ = std::max(max_crushing_area_, static_cast<double>(crushing_) * crushing_area_);
   if (contact.crushing_at_contact) findOverrun(m, law.r);
 }
 
@@ -490,7 +491,7 @@ void ShipIce::scalars(floe::Scalars& out) const {
     out.set("contact_pairs", static_cast<double>(contacts_));
     out.set("contact_candidates", static_cast<double>(candidates_));
     if (contact.crushing_pressure > 0)
-      out.set("contact_crushing_area_m2", static_cast<double>(crushing_) * V_ / (2 * contact.radius_factor * dx_));
+      out.set("contact_crushing_area_m2", static_cast<double>(crushing_) * crushing_area_);
   }
 }
 

@@ -160,6 +160,7 @@ class ShipIce {
   double max_force_ = 0;
   std::int64_t crushing_ = 0;       // pairs at the crushing limit, last step
   double max_crushing_area_ = 0;    // largest crushing area over the run [m^2]
+  double crushing_area_ = 0;        // a particle's share V / (2 r) of the hull surface [m^2]
   // `crushing_failure: contact`: the sites in contact (this step) and a triangle each touched;
   // those of the step before; the overrun sites of this step; per site 1 = in contact this step.
   std::vector<std::uint32_t> crush_sites_, crush_tris_, prev_crush_sites_, prev_crush_tris_, overrun_sites_;
