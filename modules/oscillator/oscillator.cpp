@@ -3,6 +3,7 @@
 #include "floe/checkpoint.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace floe::oscillator {
@@ -46,6 +47,7 @@ void Oscillator::configure(const Params& p) {
     p.fail("coupling_stiffness", "needs `couple: start|end` to say which node the spring joins");
   c_.initial_displacement = p.numbers("initial_displacement", std::vector<double>(c_.masses, 0.0), c_.masses);
   c_.initial_velocity = p.numbers("initial_velocity", std::vector<double>(c_.masses, 0.0), c_.masses);
+  c_.abort_at_step = p.integer("abort_at_step", -1, -1, 1000000000000LL);
 }
 
 void Oscillator::setup() {
@@ -82,6 +84,7 @@ void Oscillator::readData(const std::string& mesh, const std::string& field, std
 }
 
 void Oscillator::advance(const StepInfo& step) {
+  if (static_cast<long long>(step.step) == c_.abort_at_step) std::abort();
   chainForces(c_, u_, f_);
   const int k = c_.coupleNode();
   if (c_.coupling_stiffness > 0) {

@@ -31,6 +31,9 @@ struct Chain {
   double coupling_stiffness = 0.0;  // N/m; > 0: this chain owns the coupling spring
   std::vector<double> initial_displacement;
   std::vector<double> initial_velocity;
+  // Fault injection for the orchestrator's health tests: abort() (SIGABRT) in step N, every
+  // time the step is reached (a deterministic crash); -1: never.
+  long long abort_at_step = -1;
 
   int coupleNode() const { return couple == "end" ? masses - 1 : 0; }
 };

@@ -7,6 +7,8 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "floe/channel.hpp"
@@ -20,16 +22,21 @@
 namespace floe::orch {
 
 std::atomic<int> g_interrupt_signal{0};
+std::atomic<int> g_checkpoint_request{0};
 
 namespace {
 
 void onSignal(int sig) { g_interrupt_signal.store(sig); }
+void onCheckpointSignal(int) { g_checkpoint_request.store(1); }
 
 class Coupler {
  public:
-  Coupler(const SceneFile& file, const Scene& scene, const RunOptions& opts)
-      : file_(file), scene_(scene), opts_(opts), links_(file, scene, pos_), plan_(file, scene, links_, pos_),
-        loop_(file, scene, opts_, links_, plan_, pos_) {}
+  // `retries`: the retries made before this attempt (health.retries); `started`: when the run's
+  // first attempt started (summary.json's wall_s covers every attempt).
+  Coupler(const SceneFile& file, const Scene& scene, const RunOptions& opts, long long retries = 0,
+          Clock::time_point started = Clock::now())
+      : run_start_(started), retries_(retries), file_(file), scene_(scene), opts_(opts), links_(file, scene, pos_),
+        plan_(file, scene, links_, pos_), loop_(file, scene, opts_, links_, plan_, pos_) {}
 
   ~Coupler() { teardown("the orchestrator is shutting down"); }
 
@@ -85,12 +92,14 @@ class Coupler {
     totals.wall_s = std::chrono::duration<double>(Clock::now() - run_start_).count();
     totals.stable_dt = plan_.stable_dt;
     totals.stopped_by = loop_.stoppedBy();
+    totals.retries = retries_;
     writeSummary(file_, opts_.out_dir, totals, results, plan_.exchanges);
     links_.markTornDown();
     links_.removeSocketDir();
   }
 
-  Clock::time_point run_start_ = Clock::now();
+  Clock::time_point run_start_;
+  long long retries_;
   const SceneFile& file_;
   const Scene& scene_;
   RunOptions opts_;
@@ -110,25 +119,82 @@ void installSignalHandlers() {
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
   sigaction(SIGHUP, &sa, nullptr);
+  struct sigaction usr {};
+  usr.sa_handler = onCheckpointSignal;
+  sigemptyset(&usr.sa_mask);
+  usr.sa_flags = SA_RESTART;  // file writes under way go on; ZeroMQ polls see EINTR and poll again
+  sigaction(SIGUSR1, &usr, nullptr);
   signal(SIGPIPE, SIG_IGN);
 }
 
+namespace {
+
+// health.retries: whether the run may go on after `f`, the failure of attempt `retries` + 1.
+// `last_step`: the step of the previous failure (-2: none). A failure at the same step as the
+// one before it, after a restore, is deterministic: it would repeat at every retry.
+std::string whyNotRetried(const Scene& scene, const ModuleFailure& f, long long retries, long long last_step) {
+  if (scene.retries == 0) return "";
+  if (retries >= scene.retries)
+    return "health.retries = " + std::to_string(scene.retries) + " used up: not retried again";
+  if (retries > 0 && f.step() == last_step)
+    return "it failed again at the same step as before the restore: a failure that repeats after a restore is "
+           "not retried (health.retries)";
+  return "ok";
+}
+
+}  // namespace
+
 int runScene(const SceneFile& file, const Scene& scene, const RunOptions& options) {
-  Coupler c(file, scene, options);
-  try {
-    return c.run();
-  } catch (const RunError& e) {
-    c.teardown(e.what());
-    std::fprintf(stderr, "\nfloe: error: %s\n", e.what());
+  RunOptions opts = options;
+  if (scene.retries > 0 && opts.record && !opts.check_only) {
+    // A retry continues from a checkpoint, as --restart does, and a recording cannot be continued.
+    std::fprintf(stderr, "floe: error: %s\n",
+                 file.error("health.retries", "retries cannot be combined with --record (a retry restarts from a "
+                                              "checkpoint; traffic.h5 cannot be continued): use health.retries: 0")
+                     .c_str());
     return 1;
-  } catch (const SceneError& e) {
-    c.teardown(e.what());
-    std::fprintf(stderr, "floe: error: %s\n", e.what());
-    return 1;
-  } catch (const std::exception& e) {
-    c.teardown(e.what());
-    std::fprintf(stderr, "\nfloe: error: %s\n", e.what());
-    return 1;
+  }
+  const auto started = Clock::now();
+  long long retries = 0, last_step = -2;
+  for (;;) {
+    Coupler c(file, scene, opts, retries, started);
+    try {
+      return c.run();
+    } catch (const ModuleFailure& e) {
+      c.teardown(e.what());
+      std::string why = opts.check_only || !opts.replay_module.empty() ? "" : whyNotRetried(scene, e, retries, last_step);
+      if (why != "ok") {
+        std::fprintf(stderr, "\nfloe: error: %s%s\n", e.what(), why.empty() ? "" : ("; " + why).c_str());
+        return 1;
+      }
+      // Every module is started again; the run goes on from the last complete checkpoint
+      // (the --restart path), or from step 0 when there is none yet.
+      ++retries;
+      last_step = e.step();
+      namespace fs = std::filesystem;
+      fs::path latest = fs::path(opts.out_dir) / "checkpoints" / "latest";
+      opts.restart = opts.restart || fs::exists(latest);
+      std::string from = "step 0 (no checkpoint yet)";
+      if (opts.restart) {
+        std::string name;
+        std::ifstream(latest) >> name;
+        from = (fs::path(opts.out_dir) / "checkpoints" / name).string();
+      }
+      std::fprintf(stderr, "\nfloe: retry %lld of %lld (health.retries): %s; restarting every module from %s\n",
+                   retries, scene.retries, e.what(), from.c_str());
+    } catch (const RunError& e) {
+      c.teardown(e.what());
+      std::fprintf(stderr, "\nfloe: error: %s\n", e.what());
+      return 1;
+    } catch (const SceneError& e) {
+      c.teardown(e.what());
+      std::fprintf(stderr, "floe: error: %s\n", e.what());
+      return 1;
+    } catch (const std::exception& e) {
+      c.teardown(e.what());
+      std::fprintf(stderr, "\nfloe: error: %s\n", e.what());
+      return 1;
+    }
   }
 }
 

@@ -31,6 +31,8 @@ struct RunOptions {
 
 // Set by the orchestrator's SIGINT/SIGTERM handler: the run stops at the next poll.
 extern std::atomic<int> g_interrupt_signal;
+// Set by SIGUSR1: the time loop writes a checkpoint after the step under way and goes on.
+extern std::atomic<int> g_checkpoint_request;
 void installSignalHandlers();
 
 // Runs (or checks) a scene. Returns the process exit status; prints one clear error on failure.

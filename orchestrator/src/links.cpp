@@ -51,7 +51,9 @@ std::vector<Link*> Links::all() {
   return v;
 }
 
-void Links::moduleFailed(Link& l, const std::string& what) { throw RunError(l.label() + " " + what + pos_.when()); }
+void Links::moduleFailed(Link& l, const std::string& what) {
+  throw ModuleFailure(l.label() + " " + what + pos_.when(), l.spec.name, pos_.step);
+}
 
 void Links::checkInterrupt() {
   int sig = g_interrupt_signal.load();

@@ -11,6 +11,7 @@
 #include <map>
 #include <sstream>
 
+#include "coupler.hpp"
 #include "messages.hpp"
 
 namespace floe::orch {
@@ -47,7 +48,9 @@ void TimeLoop::prepareOutput() {
     std::ofstream(fs::path(opts_.out_dir) / "scene.yaml") << file_.resolvedYaml();
   }
   results_.create((fs::path(opts_.out_dir) / "results.h5").string(), scene_.name, pos_.dt);
-  if (opts_.checkpoint_every > 0 || opts_.restart) results_.keepHistory();
+  // The rows so far go into every checkpoint: kept for --checkpoint-every and for one asked
+  // for by SIGUSR1 at any step (8 bytes per value recorded).
+  results_.keepHistory();
   if (opts_.record) {
     traffic_.create((fs::path(opts_.out_dir) / "traffic.h5").string(), scene_.name, pos_.dt);
     for (auto& l : links_) {
@@ -326,8 +329,16 @@ void TimeLoop::run() {
     bool last = done == plan_.steps;
     if (done % scene_.output_interval == 0 || last || stop) record(done);
     if (scene_.field_interval > 0 && done % scene_.field_interval == 0 && !last && !stop) output(done, false);
-    if (opts_.checkpoint_every > 0 && done % opts_.checkpoint_every == 0 && !last && !stop)
+    // SIGUSR1 (a scheduler's warning, a person): a checkpoint after this step, as
+    // --checkpoint-every would write it; the run goes on.
+    bool asked = g_checkpoint_request.exchange(0) != 0;
+    bool periodic = opts_.checkpoint_every > 0 && done % opts_.checkpoint_every == 0;
+    if ((periodic || asked) && !last && !stop) {
       checkpoints_.write(done, output_index_, results_);
+      if (asked)
+        std::fprintf(stderr, "%sfloe: SIGUSR1: checkpoint of step %lld written to %s/checkpoints/step_%lld\n",
+                     isatty(2) && opts_.progress ? "\n" : "", done, opts_.out_dir.c_str(), done);
+    }
     progress_.show(done, plan_.steps, pos_.dt, false);
     if (stop) {
       stopped_by_ = "stop_when";

@@ -37,6 +37,9 @@ void Child::start(const std::string& exe, const std::vector<std::string>& args) 
     if (getppid() != parent) _exit(127);  // the orchestrator died before prctl
     // Ctrl-C goes to the orchestrator, which shuts the modules down in order.
     signal(SIGINT, SIG_IGN);
+    // SIGUSR1 asks floe for a checkpoint; a scheduler that signals the whole job must not
+    // kill the modules with it (SIGUSR1's default action).
+    signal(SIGUSR1, SIG_IGN);
     execv(exe.c_str(), argv.data());
     std::fprintf(stderr, "cannot execute %s: %s\n", exe.c_str(), std::strerror(errno));
     _exit(127);

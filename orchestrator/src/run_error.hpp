@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace floe::orch {
 
@@ -12,6 +13,20 @@ namespace floe::orch {
 class RunError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+// A module process that ended, was stopped, hung or lost its connection (not one that reported
+// an error): the failures that health.retries retries.
+class ModuleFailure : public RunError {
+ public:
+  ModuleFailure(const std::string& what, std::string module, long long step)
+      : RunError(what), module_(std::move(module)), step_(step) {}
+  const std::string& module() const { return module_; }
+  long long step() const { return step_; }  // the step under way (-1 before the time loop)
+
+ private:
+  std::string module_;
+  long long step_;
 };
 
 inline std::string fmtTime(double t) {

@@ -255,6 +255,7 @@ Scene SceneFile::parse() const {
     Params health = root.child("health");
     s.timeout_s = health.number("timeout_s", 60.0, Range::positive());
     s.setup_timeout_s = health.number("setup_timeout_s", 600.0, Range::positive());
+    s.retries = health.integer("retries", 0, 0, 1000);
 
     root.finish();
   } catch (const ConfigError& e) {

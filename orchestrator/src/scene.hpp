@@ -64,6 +64,9 @@ struct Scene {
   long long field_interval = 0;
   double timeout_s = 60;
   double setup_timeout_s = 600;
+  // health.retries: how many times a module that exits, crashes or hangs is survived (every
+  // module restarted from the last complete checkpoint); 0: the run stops.
+  long long retries = 0;
 };
 
 class SceneFile {

@@ -34,7 +34,7 @@ void writeSummary(const SceneFile& file, const std::string& out_dir, const RunTo
   json::Object o;
   o.add("scene", run.scene).add("steps", run.steps).add("dt", run.dt).add("simulated_s", run.steps * run.dt);
   o.add("wall_s", run.wall_s);
-  o.add("stable_dt", run.stable_dt).add("stopped_by", run.stopped_by);
+  o.add("stable_dt", run.stable_dt).add("stopped_by", run.stopped_by).add("retries", run.retries);
   for (auto& [name, r] : members)
     for (const auto& [k, v] : r) o.raw(count[k] > 1 || o.has(k) ? name + "." + k : k, v);
   // exchanges[i].report: the total the target received in the last step, one component.

@@ -26,6 +26,7 @@ struct RunTotals {
   long long steps = 0;  // steps done
   double dt = 0, wall_s = 0, stable_dt = 0;
   std::string stopped_by;  // "steps" or "stop_when"
+  long long retries = 0;   // module failures survived (health.retries)
 };
 
 // Writes DIR/summary.json (through a temporary file) and says so on stderr. A result name

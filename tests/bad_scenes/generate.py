@@ -102,6 +102,9 @@ add('time_stop_when_nested_list', rep(PD, "  steps: 10\n", "  steps: 10\n  stop_
     'a list of scalar names, each a plain name', 'stop_when:')
 add('output_interval_zero', rep(PD, "interval: 5", "interval: 0"), 'output.interval: must be in', 'interval:')
 add('health_timeout_zero', PD + "health: {timeout_s: 0}\n", 'health.timeout_s: must be > 0', 'health:')
+add('health_retries_negative', PD + "health: {retries: -1}\n", 'health.retries: must be in', 'health:')
+add('health_retries_float', PD + "health: {retries: 1.5}\n", 'health.retries', 'health:')
+add('health_unknown_key', PD + "health: {retry: 3}\n", 'retry', 'health:')
 # --- physics and geometry inconsistencies
 add('pd_dimension_four', rep(PD, "dimension: 2", "dimension: 4"), 'modules.pd.dimension: must be in', 'dimension:')
 add('pd_poisson_not_pmb', rep(PD, "density: 900,", "density: 900, poissons_ratio: 0.2,"), 'bond-based PMB fixes nu', 'material:')

@@ -1,0 +1,140 @@
+// Faults during a run (issue 17, docs/robustness.md section 6), as a user meets them:
+//  - health.retries: a module killed (SIGKILL) or stopped (SIGSTOP) during a run is survived:
+//    every module is started again from the last complete checkpoint and the finished results.h5
+//    and field files are those of an uninterrupted run; a failure that repeats at the same step
+//    after a restore stops the run;
+//  - SIGUSR1 to floe writes a checkpoint and the run goes on.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <string>
+
+#include "helpers.hpp"
+
+using namespace floe::test;
+
+namespace {
+
+// The oscillators scene (two floe-oscillator modules), `extra` appended to the command line.
+std::string oscillators(const std::string& out, const std::string& extra) {
+  return bin("floe") + " run " + source("configs/oscillators.yaml") + " --out " + out + " --quiet " + extra;
+}
+
+int count(const std::string& text, const std::string& needle) {
+  int n = 0;
+  for (auto p = text.find(needle); p != std::string::npos; p = text.find(needle, p + 1)) ++n;
+  return n;
+}
+
+// results.h5 byte for byte, every field file with h5diff, every XDMF file byte for byte.
+void requireSameOutputs(const std::string& run, const std::string& ref) {
+  CHECK(readFile(run + "/results.h5") == readFile(ref + "/results.h5"));
+  REQUIRE(sh("command -v h5diff").status == 0);  // hdf5-tools (scripts/install-deps.sh)
+  for (const char* m : {"left", "right"}) {
+    INFO(m);
+    REQUIRE(std::filesystem::exists(run + "/" + m + "_fields.h5"));
+    Result d = sh("h5diff " + run + "/" + m + "_fields.h5 " + ref + "/" + m + "_fields.h5");
+    INFO(d.output);
+    CHECK(d.status == 0);
+    CHECK(readFile(run + "/" + m + ".xdmf") == readFile(ref + "/" + m + ".xdmf"));
+  }
+}
+
+// Shell: wait until DIR/checkpoints/latest exists and names another checkpoint than $L (while
+// floe, $FP, still runs), then remember it in $L.
+std::string waitNewCheckpoint(const std::string& dir) {
+  const std::string latest = dir + "/checkpoints/latest";
+  return "while { [ ! -f " + latest + " ] || [ \"$(cat " + latest + ")\" = \"$L\" ]; } && kill -0 $FP 2>/dev/null; "
+         "do sleep 0.02; done; "
+         "L=$(cat " + latest + " 2>/dev/null); sleep 0.2; ";
+}
+
+}  // namespace
+
+TEST_CASE("health.retries: modules killed twice and stopped once are survived, results bitwise", "[faults]") {
+  std::string dir = tempDir("retries");
+  const std::string steps = "--set time.steps=12000 --set output.fields=1000";
+  Result ref = sh(oscillators(dir + "/ref", steps));
+  REQUIRE(ref.status == 0);
+
+  // A module of floe ($FP) is picked by its name among floe's children (pkill -P).
+  const std::string run = dir + "/run";
+  Result r = sh("(L=none; " + oscillators(run, steps + " --checkpoint-every 1000 --set health.retries=3") +
+                " & FP=$!; " + waitNewCheckpoint(run) + "pkill -KILL -P $FP -f 'name righ[t]'; " +
+                waitNewCheckpoint(run) + "pkill -KILL -P $FP -f 'name lef[t]'; " + waitNewCheckpoint(run) +
+                "pkill -STOP -P $FP -f 'name righ[t]'; wait $FP; echo rc=$?) 2>&1");
+  INFO(r.output);
+  REQUIRE(r.output.find("rc=0") != std::string::npos);
+  CHECK(r.output.find("retry 1 of 3 (health.retries): module 'right'") != std::string::npos);
+  CHECK(r.output.find("was killed by signal 9 (SIGKILL) at step") != std::string::npos);
+  CHECK(r.output.find("retry 2 of 3 (health.retries): module 'left'") != std::string::npos);
+  CHECK(r.output.find("retry 3 of 3 (health.retries): module 'right'") != std::string::npos);
+  CHECK(r.output.find("was stopped by signal 19 (SIGSTOP) at step") != std::string::npos);
+  CHECK(count(r.output, "floe: restarted from " + run + "/checkpoints/step_") == 3);
+  std::string summary = readFile(run + "/summary.json");
+  CHECK(jsonNumber(summary, "retries") == 3);
+  CHECK(jsonNumber(summary, "steps") == 12000);
+  requireSameOutputs(run, dir + "/ref");
+  CHECK(jsonNumber(readFile(dir + "/ref/summary.json"), "retries") == 0);
+}
+
+TEST_CASE("health.retries: retries used up, or a failure that repeats at the same step, stop the run", "[faults]") {
+  std::string dir = tempDir("retries-stop");
+  // A deterministic crash: `right` aborts in step 1234 every time it gets there.
+  Result det = sh(oscillators(dir + "/det", "--set time.steps=3000 --checkpoint-every 500 --set health.retries=3 "
+                                            "--set modules.right.abort_at_step=1234"));
+  INFO(det.output);
+  CHECK(det.status == 1);
+  CHECK(count(det.output, "floe: retry ") == 1);
+  CHECK(det.output.find("retry 1 of 3 (health.retries): module 'right'") != std::string::npos);
+  CHECK(det.output.find("restarting every module from " + dir + "/det/checkpoints/step_1000") != std::string::npos);
+  CHECK(det.output.find("was killed by signal 6 (SIGABRT) at step 1234 (t = ") != std::string::npos);
+  CHECK(det.output.find("again at the same step as before the restore: a failure that repeats after a restore is not retried") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir + "/det/summary.json"));
+
+  // Before the first checkpoint, a retry starts the run again from step 0; with health.retries
+  // used up the next failure ends the run, naming the limit.
+  Result early = sh(oscillators(dir + "/early", "--set time.steps=3000 --set health.retries=1 "
+                                                "--set modules.left.abort_at_step=100"));
+  INFO(early.output);
+  CHECK(early.status == 1);
+  CHECK(early.output.find("retry 1 of 1 (health.retries): module 'left'") != std::string::npos);
+  CHECK(early.output.find("restarting every module from step 0 (no checkpoint yet)") != std::string::npos);
+  CHECK(early.output.find("health.retries = 1 used up: not retried again") != std::string::npos);
+
+  // Without health.retries a failure ends the run as before, and --record refuses retries.
+  Result none = sh(oscillators(dir + "/none", "--set time.steps=3000 --set modules.left.abort_at_step=100"));
+  CHECK(none.status == 1);
+  CHECK(none.output.find("floe: retry") == std::string::npos);
+  Result rec = sh(oscillators(dir + "/rec", "--set time.steps=30 --record --set health.retries=2"));
+  CHECK(rec.status == 1);
+  CHECK(rec.output.find("health.retries: retries cannot be combined with --record") != std::string::npos);
+}
+
+TEST_CASE("SIGUSR1 to floe writes a checkpoint at the next step and the run goes on", "[faults]") {
+  std::string dir = tempDir("usr1");
+  const std::string steps = "--set time.steps=8000 --set output.fields=1000";
+  Result ref = sh(oscillators(dir + "/ref", steps));
+  REQUIRE(ref.status == 0);
+  // No --checkpoint-every. SIGUSR1 goes to floe and to its modules too (as a scheduler that
+  // signals the whole job does): the modules ignore it.
+  const std::string run = dir + "/run";
+  std::string cmd = "(";
+  cmd += oscillators(run, steps);
+  cmd += " & FP=$!; while [ ! -f " + run + "/results.h5 ] && kill -0 $FP; do sleep 0.02; done; sleep 1; ";
+  cmd += "pkill -USR1 -P $FP; kill -USR1 $FP; wait $FP; echo rc=$?) 2>&1";
+  Result r = sh(cmd);
+  INFO(r.output);
+  REQUIRE(r.output.find("rc=0") != std::string::npos);
+  CHECK(count(r.output, "floe: SIGUSR1: checkpoint of step ") == 1);
+  REQUIRE(std::filesystem::exists(run + "/checkpoints/latest"));
+  std::string latest = readFile(run + "/checkpoints/latest");
+  CHECK(r.output.find("written to " + run + "/checkpoints/" + latest.substr(0, latest.size() - 1)) != std::string::npos);
+  CHECK(readFile(run + "/results.h5") == readFile(dir + "/ref/results.h5"));
+  // The checkpoint is a complete one: the run restarted from it ends bitwise the same.
+  Result again = sh(bin("floe") + " run --restart " + run + " --quiet");
+  INFO(again.output);
+  REQUIRE(again.status == 0);
+  CHECK(again.output.find("restarted from " + run + "/checkpoints/step_") != std::string::npos);
+  requireSameOutputs(run, dir + "/ref");
+}
