@@ -2,7 +2,11 @@
 """Ice-load time history of a ship-ice run: reads OUT_DIR/results.h5 (the hull's per-step scalars
 ice_force_{x,y,z}_N and, when present, PD's contact_force_x_N) and writes a PNG.
 
-    /usr/bin/python3 tools/plot_ice_load.py OUT_DIR [--hull hull] [--out OUT_DIR/ice_load.png]
+    /usr/bin/python3 tools/plot_ice_load.py OUT_DIR [--hull hull] [--out OUT_DIR/ice_load.png] [--watch S]
+
+--watch S: a running run; redraws the PNG every S seconds from the rows written so far (floe keeps
+OUT_DIR/results.h5 a complete file of the rows up to a recent flush while it runs) until the run ends
+(OUT_DIR/summary.json appears), then draws the final one and exits.
 
 Fx is the force of the ice on the hull along x (negative = resistance against the motion in +x).
 Also prints mean / max / std of -Fx over the records with contact, and the time average of -Fx
@@ -17,6 +21,7 @@ import argparse
 import json
 import os
 import sys
+import time
 
 import h5py
 import matplotlib
@@ -37,7 +42,31 @@ def main():
     ap.add_argument("dir")
     ap.add_argument("--hull", default="hull", help="hull instance name")
     ap.add_argument("--out", default=None)
+    ap.add_argument("--watch", type=float, default=None, metavar="S",
+                    help="redraw every S seconds until OUT_DIR/summary.json appears")
     a = ap.parse_args()
+    if a.watch is None:
+        draw(a)
+        return
+    if not a.watch > 0:
+        sys.exit("--watch S: S must be a positive number of seconds")
+    spath = os.path.join(a.dir, "summary.json")
+    while True:
+        done = os.path.exists(spath)  # looked at before reading: the last draw has every row
+        try:
+            draw(a)
+        except (OSError, KeyError) as e:  # results.h5 not there yet (before the first flush), or replaced
+            print(f"waiting for {os.path.join(a.dir, 'results.h5')}: {e}", file=sys.stderr)
+            if done:
+                raise
+        sys.stdout.flush()
+        if done:
+            return
+        time.sleep(a.watch)
+
+
+def draw(a):
+    plt.close("all")
     path = os.path.join(a.dir, "results.h5")
     with h5py.File(path, "r") as f:
         t = f["time"][:]

@@ -74,7 +74,11 @@ class Coupler {
   void teardown(const std::string& why) {
     if (links_.tornDown()) return;
     links_.stop(why);
-    loop_.closeFiles();
+    try {
+      loop_.closeFiles();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "floe: error: %s\n", e.what());
+    }
     links_.removeSocketDir();
   }
 

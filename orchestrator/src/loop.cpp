@@ -42,7 +42,8 @@ void TimeLoop::prepareOutput() {
   std::error_code ec;
   fs::create_directories(opts_.out_dir, ec);
   if (ec) throw RunError("cannot create the output directory " + opts_.out_dir + ": " + ec.message());
-  for (const char* f : {"summary.json", "results.h5", "traffic.h5"}) fs::remove(fs::path(opts_.out_dir) / f, ec);
+  for (const char* f : {"summary.json", "results.h5", "results.h5.part", "results.h5.tmp", "traffic.h5"})
+    fs::remove(fs::path(opts_.out_dir) / f, ec);
   if (!opts_.restart) {
     fs::remove_all(fs::path(opts_.out_dir) / "checkpoints", ec);
     std::ofstream(fs::path(opts_.out_dir) / "scene.yaml") << file_.resolvedYaml();

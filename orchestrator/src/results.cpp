@@ -2,6 +2,11 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <stdexcept>
 
 namespace floe::orch {
@@ -13,12 +18,26 @@ ResultsFile::~ResultsFile() {
   }
 }
 
+void ResultsFile::failed(const std::string& what) {
+  broken_ = true;
+  int e = errno;
+  throw std::runtime_error("cannot write " + part_ + ": " + what +
+                           (e ? std::string(" (") + std::strerror(e) + ")" : std::string()) +
+                           (e == ENOSPC || e == EFBIG || e == EDQUOT ? "; the disk is full or a file-size limit was hit"
+                                                                     : "") +
+                           "; " + path_ + " holds the rows up to an earlier flush");
+}
+
 void ResultsFile::create(const std::string& path, const std::string& scene, double dt) {
   rows_ = 0;
   history_.clear();
   flushes_.clear();
-  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file_ < 0) throw std::runtime_error("cannot create " + path);
+  path_ = path;
+  part_ = path + ".part";
+  broken_ = false;
+  errno = 0;
+  file_ = H5Fcreate(part_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file_ < 0) failed("cannot create it");
   hid_t space = H5Screate(H5S_SCALAR);
   hid_t str = H5Tcopy(H5T_C_S1);
   H5Tset_size(str, scene.size() + 1);
@@ -68,14 +87,16 @@ void ResultsFile::columns(const std::vector<std::string>& names) {
 
 void ResultsFile::extend(long long set, const double* v) {
   hsize_t dims[1] = {rows_ + 1};
-  H5Dset_extent(set, dims);
+  errno = 0;
+  if (H5Dset_extent(set, dims) < 0) failed("HDF5 cannot extend a dataset to " + std::to_string(rows_ + 1) + " rows");
   hid_t fs = H5Dget_space(set);
   hsize_t start[1] = {rows_}, count[1] = {1};
   H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, nullptr, count, nullptr);
   hid_t ms = H5Screate_simple(1, count, nullptr);
-  H5Dwrite(set, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, v);
+  herr_t st = H5Dwrite(set, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, v);
   H5Sclose(ms);
   H5Sclose(fs);
+  if (st < 0) failed("HDF5 cannot write row " + std::to_string(rows_));
 }
 
 void ResultsFile::append(std::uint64_t step, double time, const std::vector<double>& values) {
@@ -95,8 +116,30 @@ void ResultsFile::append(std::uint64_t step, double time, const std::vector<doub
 
 void ResultsFile::flush() {
   if (file_ < 0) return;
-  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  errno = 0;
+  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) failed("HDF5 cannot flush it");
   if (keep_history_) flushes_.push_back(static_cast<double>(rows_));
+  if (!replaying_) publish(false);
+}
+
+void ResultsFile::publish(bool force) {
+  namespace fs = std::filesystem;
+  using Clock = std::chrono::steady_clock;
+  double now = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+  if (!force && now - last_publish_ < std::max(1.0, 20 * publish_cost_)) return;
+  fs::path tmp = path_ + ".tmp";
+  std::error_code ec;
+  fs::copy_file(part_, tmp, fs::copy_options::overwrite_existing, ec);
+  if (!ec) fs::rename(tmp, path_, ec);
+  if (ec) {
+    // (No space for the copy: the run goes on; the .part has every row, results.h5 the last copy.)
+    fs::remove(tmp, ec);
+    std::fprintf(stderr, "floe: warning: cannot copy %s to %s: %s\n", part_.c_str(), path_.c_str(),
+                 ec.message().c_str());
+  }
+  double end = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+  publish_cost_ = end - now;
+  last_publish_ = end;
 }
 
 void ResultsFile::replay(std::span<const double> history, std::span<const double> flushes) {
@@ -105,6 +148,7 @@ void ResultsFile::replay(std::span<const double> history, std::span<const double
     throw std::runtime_error("results.h5: the checkpointed rows have " + std::to_string(history.size()) +
                              " values, not a multiple of the " + std::to_string(width) + " columns of this run");
   std::size_t next_flush = 0;
+  replaying_ = true;  // one copy to results.h5 at the end, not one per replayed flush
   std::vector<double> values(width - 2);
   for (std::size_t r = 0; r * width < history.size(); ++r) {
     const double* row = history.data() + r * width;
@@ -120,14 +164,26 @@ void ResultsFile::replay(std::span<const double> history, std::span<const double
       ++next_flush;
     }
   }
+  replaying_ = false;
+  if (!flushes.empty()) publish(true);
 }
 
 void ResultsFile::close() {
   if (file_ < 0) return;
   for (long long s : sets_) H5Dclose(s);
   sets_.clear();
-  H5Fclose(file_);
+  errno = 0;
+  herr_t st = H5Fclose(file_);
   file_ = -1;
+  std::error_code ec;
+  if (st < 0 || broken_) {
+    // Never rename a file whose writes failed into the name of a complete one.
+    std::filesystem::remove(part_, ec);
+    if (!broken_) failed("HDF5 cannot close it");
+    return;
+  }
+  std::filesystem::rename(part_, path_, ec);
+  if (ec) throw std::runtime_error("cannot rename " + part_ + " to " + path_ + ": " + ec.message());
 }
 
 }  // namespace floe::orch

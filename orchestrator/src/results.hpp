@@ -1,11 +1,18 @@
 // DIR/results.h5: time histories of every per-step scalar, appended as the run goes and
-// flushed every kFlushRows rows and at every field output, so a run that dies leaves a valid
-// file up to its last flush. Layout: /time, /step, /<instance>/<scalar> (1-D, extendible).
+// flushed every kFlushRows rows and at every field output. Layout: /time, /step,
+// /<instance>/<scalar> (1-D, extendible).
+// Readable while the run goes: the file is written as DIR/results.h5.part (held open, locked by
+// HDF5); after a flush the flushed file is copied to results.h5.tmp and renamed to results.h5,
+// so results.h5 is always a complete, closed HDF5 file of the rows up to a flush that any
+// reader opens (no lock, no SWMR flag, no environment variable), and a run that dies leaves
+// it so. At the end the closed .part becomes results.h5. Copies are at most one a second and
+// take at most 1/20 of the wall time (the last flushes may not be copied before the end).
 // The file's bytes depend only on the sequence of appends and flushes (no timestamps, no
 // wall-clock flushes): a restarted run that replays the rows and flushes of its checkpoint
 // writes a file bitwise identical to that of an uninterrupted run.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -25,7 +32,10 @@ class ResultsFile {
   void columns(const std::vector<std::string>& names);
   void append(std::uint64_t step, double time, const std::vector<double>& values);
   void flush();
+  // Closes the file and makes it DIR/results.h5. After a failed write the last copy stays
+  // results.h5 and the .part is removed.
   void close();
+  const std::string& path() const { return path_; }
 
   static constexpr std::uint64_t kFlushRows = 1024;
   // Checkpoints: the rows appended so far ([time, step, values...] each) and the row counts
@@ -39,6 +49,11 @@ class ResultsFile {
  private:
   long long create1d(const std::string& path);
   void extend(long long set, const double* v);
+  void publish(bool force);  // the flushed .part -> results.h5 (tmp + rename)
+  [[noreturn]] void failed(const std::string& what);
+  std::string path_, part_;
+  bool replaying_ = false, broken_ = false;
+  double last_publish_ = -1e300, publish_cost_ = 0;
   long long file_ = -1;
   std::vector<long long> sets_;  // time, step, then one per column
   std::uint64_t rows_ = 0;

@@ -8,4 +8,4 @@ floe_add_test(test_stiff SOURCES test_stiff.cpp LIBS floe_orchestrator_core floe
 # Faults during a run (issue 17): health.retries (modules killed, stopped or crashing at a fixed
 # step), SIGUSR1 checkpoints.
 floe_add_test(test_faults SOURCES test_faults.cpp LIBS floe_test_support
-              LABELS robustness RUNS floe floe-oscillator TIMEOUT 300)
+              LABELS robustness RUNS floe floe-oscillator floe-pd floe-hull TIMEOUT 400)

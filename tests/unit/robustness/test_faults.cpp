@@ -3,7 +3,8 @@
 //    every module is started again from the last complete checkpoint and the finished results.h5
 //    and field files are those of an uninterrupted run; a failure that repeats at the same step
 //    after a restore stops the run;
-//  - SIGUSR1 to floe writes a checkpoint and the run goes on.
+//  - SIGUSR1 to floe writes a checkpoint and the run goes on;
+//  - results.h5 is read (C++ HDF5, h5py) while floe writes it; plot_ice_load.py --watch.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -40,13 +41,15 @@ void requireSameOutputs(const std::string& run, const std::string& ref) {
   }
 }
 
-// Shell: wait until DIR/checkpoints/latest exists and names another checkpoint than $L (while
-// floe, $FP, still runs), then remember it in $L.
-std::string waitNewCheckpoint(const std::string& dir) {
+// Shell: after the N-th restart (floe's log, LOG) wait for the next checkpoint of DIR
+// (checkpoints/latest replaced) while floe ($FP) runs.
+std::string afterRestart(const std::string& dir, const std::string& log, int n) {
   const std::string latest = dir + "/checkpoints/latest";
-  return "while { [ ! -f " + latest + " ] || [ \"$(cat " + latest + ")\" = \"$L\" ]; } && kill -0 $FP 2>/dev/null; "
-         "do sleep 0.02; done; "
-         "L=$(cat " + latest + " 2>/dev/null); sleep 0.2; ";
+  std::string s = "while [ $(grep -c 'floe: restarted from' " + log + ") -lt ";
+  s += std::to_string(n);
+  return s + " ] && kill -0 $FP 2>/dev/null; do sleep 0.02; done; L=$(cat " + latest + " 2>/dev/null); "
+         "while { [ ! -f " + latest + " ] || [ \"$(cat " + latest + ")\" = \"$L\" ]; } && kill -0 $FP 2>/dev/null; "
+         "do sleep 0.02; done; sleep 0.2; ";
 }
 
 }  // namespace
@@ -59,10 +62,12 @@ TEST_CASE("health.retries: modules killed twice and stopped once are survived, r
 
   // A module of floe ($FP) is picked by its name among floe's children (pkill -P).
   const std::string run = dir + "/run";
-  Result r = sh("(L=none; " + oscillators(run, steps + " --checkpoint-every 1000 --set health.retries=3") +
-                " & FP=$!; " + waitNewCheckpoint(run) + "pkill -KILL -P $FP -f 'name righ[t]'; " +
-                waitNewCheckpoint(run) + "pkill -KILL -P $FP -f 'name lef[t]'; " + waitNewCheckpoint(run) +
-                "pkill -STOP -P $FP -f 'name righ[t]'; wait $FP; echo rc=$?) 2>&1");
+  const std::string log = dir + "/run.log";
+  std::string cmd = "(";
+  cmd += oscillators(run, steps + " --checkpoint-every 1000 --set health.retries=3");
+  Result r = sh(cmd + " > " + log + " 2>&1 & FP=$!; " + afterRestart(run, log, 0) + "pkill -KILL -P $FP -f 'name righ[t]'; " +
+                afterRestart(run, log, 1) + "pkill -KILL -P $FP -f 'name lef[t]'; " + afterRestart(run, log, 2) +
+                "pkill -STOP -P $FP -f 'name righ[t]'; wait $FP; echo rc=$?; cat " + log + ") 2>&1");
   INFO(r.output);
   REQUIRE(r.output.find("rc=0") != std::string::npos);
   CHECK(r.output.find("retry 1 of 3 (health.retries): module 'right'") != std::string::npos);
@@ -137,4 +142,52 @@ TEST_CASE("SIGUSR1 to floe writes a checkpoint at the next step and the run goes
   REQUIRE(again.status == 0);
   CHECK(again.output.find("restarted from " + run + "/checkpoints/step_") != std::string::npos);
   requireSameOutputs(run, dir + "/ref");
+}
+
+namespace {
+
+// Waits up to `seconds` for `path` to exist.
+bool waitFor(const std::string& path, double seconds) {
+  for (int i = 0; i < seconds * 20; ++i) {
+    if (std::filesystem::exists(path)) return true;
+    sh("sleep 0.05");
+  }
+  return std::filesystem::exists(path);
+}
+
+}  // namespace
+
+TEST_CASE("results.h5 is read while floe writes it, and plot_ice_load.py --watch redraws until the end", "[faults]") {
+  std::string dir = tempDir("watch");
+  const std::string out = dir + "/run";
+  // The small ship scene, 12000 steps (~15 s here): hull forces for the plot, a field output
+  // (and so a flush of results.h5) every 1000 steps.
+  sh("((" + bin("floe") + " run " + source("configs/ship_ice_small.yaml") + " --out " + out +
+     " --quiet --set time.steps=12000 --set output.fields=1000 > " + dir + "/floe.log 2>&1; echo $? > " + dir +
+     "/floe.rc) > /dev/null 2>&1 &)");
+  REQUIRE(waitFor(out + "/results.h5", 120));
+  sh("((env -u HDF5_USE_FILE_LOCKING /usr/bin/python3 " + source("tools/plot_ice_load.py") + " " + out +
+     " --watch 1 > " + dir + "/watch.log 2>&1; echo $? > " + dir + "/watch.rc) > /dev/null 2>&1 &)");
+  // A C++ reader (plain H5Fopen, read-only) and h5py with default flags, while floe runs.
+  std::vector<double> t = readDataset(out + "/results.h5", "/time");
+  CHECK(!t.empty());
+  Result py = sh("env -u HDF5_USE_FILE_LOCKING /usr/bin/python3 -c \"import h5py; f = h5py.File('" + out +
+                 "/results.h5', 'r'); print('rows', len(f['time']), len(f['hull/ice_force_x_N']))\"");
+  INFO(py.output);
+  CHECK(py.status == 0);
+  CHECK(py.output.find("rows ") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(out + "/summary.json"));  // still running: read mid-run
+  CHECK(std::filesystem::exists(out + "/results.h5.part"));
+
+  REQUIRE(waitFor(dir + "/floe.rc", 240));
+  INFO(readFile(dir + "/floe.log"));
+  CHECK(readFile(dir + "/floe.rc") == "0\n");
+  REQUIRE(waitFor(dir + "/watch.rc", 60));
+  std::string watch = readFile(dir + "/watch.log");
+  INFO(watch);
+  CHECK(readFile(dir + "/watch.rc") == "0\n");
+  CHECK(count(watch, "ice_load.png\n") >= 3);  // redrawn while running, and the final one
+  CHECK(std::filesystem::exists(out + "/ice_load.png"));
+  CHECK_FALSE(std::filesystem::exists(out + "/results.h5.part"));
+  CHECK(readDataset(out + "/results.h5", "/time").size() == 1201);  // every row (interval 10, and step 0)
 }
