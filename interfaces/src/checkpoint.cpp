@@ -4,6 +4,9 @@
 
 #include <hdf5.h>
 
+#include <cerrno>
+#include <cstring>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -13,8 +16,18 @@ namespace floe {
 
 namespace {
 
+// Why a write failed, from errno: " (File too large; the disk is full or a file-size limit was
+// hit)", or "" when errno says nothing.
+std::string ioReason() {
+  int e = errno;
+  if (!e) return "";
+  return std::string(" (") + std::strerror(e) +
+         (e == ENOSPC || e == EFBIG || e == EDQUOT ? "; the disk is full or a file-size limit was hit" : "") + ")";
+}
+
 void writeArray(hid_t file, const std::string& path, const std::string& name, const void* data, std::size_t n,
                 hid_t type) {
+  errno = 0;
   hsize_t dims[1] = {n};
   hid_t space = H5Screate_simple(1, dims, nullptr);
   hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
@@ -24,7 +37,7 @@ void writeArray(hid_t file, const std::string& path, const std::string& name, co
   herr_t st = set < 0 ? -1 : (n ? H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) : 0);
   if (set >= 0) H5Dclose(set);
   H5Sclose(space);
-  if (st < 0) throw std::runtime_error("checkpoint " + path + ": cannot write '" + name + "'");
+  if (st < 0) throw std::runtime_error("checkpoint " + path + ": cannot write '" + name + "'" + ioReason());
 }
 
 }  // namespace
@@ -35,9 +48,10 @@ CheckpointWriter::CheckpointWriter(const std::string& path, const std::string& k
   if (!parent.empty()) std::filesystem::create_directories(parent, ec);
   {
     QuietHdf5 quiet;
+    errno = 0;
     file_ = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   }
-  if (file_ < 0) throw std::runtime_error("cannot create checkpoint " + tmp_);
+  if (file_ < 0) throw std::runtime_error("cannot create checkpoint " + tmp_ + ioReason());
   putText("kind", kind);
 }
 
@@ -63,11 +77,13 @@ void CheckpointWriter::putText(const std::string& name, const std::string& text)
 
 void CheckpointWriter::commit() {
   if (file_ < 0) return;
+  errno = 0;
   herr_t st = H5Fclose(static_cast<hid_t>(file_));
   file_ = -1;
   if (st < 0) {
+    std::string why = ioReason();
     std::remove(tmp_.c_str());
-    throw std::runtime_error("cannot close checkpoint " + tmp_);
+    throw std::runtime_error("cannot close checkpoint " + tmp_ + why);
   }
   std::error_code ec;
   std::filesystem::rename(tmp_, path_, ec);

@@ -4,7 +4,9 @@
 
 #include <hdf5.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -63,6 +65,43 @@ void write2d(hid_t file, const std::string& path, const T* data, std::size_t row
   H5Dclose(set);
   H5Sclose(space);
   if (st < 0) throw std::runtime_error("HDF5: cannot write dataset " + path);
+}
+
+// The meshes 0 .. meshes-1 and outputs 0 .. steps-1 of field file `path` into a new file that
+// replaces it (the repair of a file damaged by a failed write).
+void copyOutputs(const std::string& path, int meshes, std::size_t steps) {
+  const std::string tmp = path + ".tmp";
+  hid_t src = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (src < 0) throw std::runtime_error("cannot resume field output: cannot open " + path);
+  errno = 0;
+  hid_t dst = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (dst < 0) {
+    H5Fclose(src);
+    throw std::runtime_error("cannot resume field output: cannot create " + tmp + ": " + std::strerror(errno));
+  }
+  hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+  H5Pset_create_intermediate_group(lcpl, 1);
+  std::vector<std::string> objects;
+  for (int v = 0; v < meshes; ++v) objects.push_back("/mesh/" + std::to_string(v));
+  for (std::size_t i = 0; i < steps; ++i) objects.push_back("/step_" + std::to_string(i));
+  std::string bad;
+  for (const std::string& o : objects)
+    if (H5Lexists(src, o.substr(0, o.find('/', 1)).c_str(), H5P_DEFAULT) > 0 && H5Lexists(src, o.c_str(), H5P_DEFAULT) > 0 &&
+        H5Ocopy(src, o.c_str(), dst, o.c_str(), H5P_DEFAULT, lcpl) < 0 && bad.empty())
+      bad = o;
+  H5Pclose(lcpl);
+  H5Fclose(src);
+  herr_t st = H5Fclose(dst);
+  std::error_code ec;
+  if (!bad.empty() || st < 0) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("cannot resume field output: " + path + " is damaged (" +
+                             (bad.empty() ? "cannot write " + tmp : bad + " cannot be read") + ")");
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error("cannot resume field output: cannot rename " + tmp + ": " + ec.message());
+  std::fprintf(stderr, "warning: %s was damaged by a failed write; its %zu checkpointed outputs were copied to a new file\n",
+               path.c_str(), steps);
 }
 
 }  // namespace
@@ -158,27 +197,60 @@ void FieldSeriesWriter::resume(const std::string& dir, const std::string& name, 
   if (file_ < 0) throw std::runtime_error("cannot resume field output: cannot open " + path);
   // Outputs written after the checkpoint are dropped: the restarted run writes them again.
   hid_t f = static_cast<hid_t>(file_);
+  bool damaged = false;
   for (std::size_t i = steps_.size();; ++i) {
     std::string g = "/step_" + std::to_string(i);
     if (H5Lexists(f, g.c_str(), H5P_DEFAULT) <= 0) break;
-    H5Ldelete(f, g.c_str(), H5P_DEFAULT);
+    damaged |= H5Ldelete(f, g.c_str(), H5P_DEFAULT) < 0;
   }
   if (H5Lexists(f, "/mesh", H5P_DEFAULT) > 0)
     for (int v = mesh_version_;; ++v) {
       std::string g = "/mesh/" + std::to_string(v);
       if (H5Lexists(f, g.c_str(), H5P_DEFAULT) <= 0) break;
-      H5Ldelete(f, g.c_str(), H5P_DEFAULT);
+      damaged |= H5Ldelete(f, g.c_str(), H5P_DEFAULT) < 0;
     }
+  if (damaged) {
+    // A write that failed (disk full, file-size limit) left links to objects that never reached
+    // the file: the checkpointed outputs are copied into a new file, which replaces it.
+    H5Fclose(f);
+    file_ = -1;
+    copyOutputs(path, mesh_version_, steps_.size());
+    file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    if (file_ < 0) throw std::runtime_error("cannot resume field output: cannot open " + path);
+  }
   writeXdmf();
 }
 
+namespace {
+
+// A failed write, naming the file ("disk full?" where errno says so).
+[[noreturn]] void writeFailed(const std::string& file, const std::string& what) {
+  int e = errno;
+  throw std::runtime_error("cannot write " + file + ": " + what +
+                           (e ? std::string(" (") + std::strerror(e) + ")" : std::string()) +
+                           (e == ENOSPC || e == EFBIG || e == EDQUOT ? "; the disk is full or a file-size limit was hit"
+                                                                     : ""));
+}
+
+}  // namespace
+
 std::string FieldSeriesWriter::writeDataset(const std::string& path, std::span<const double> v, int columns) {
-  write2d(static_cast<hid_t>(file_), path, v.data(), v.size() / columns, columns, H5T_NATIVE_DOUBLE);
+  errno = 0;
+  try {
+    write2d(static_cast<hid_t>(file_), path, v.data(), v.size() / columns, columns, H5T_NATIVE_DOUBLE);
+  } catch (const std::exception& e) {
+    writeFailed((std::filesystem::path(dir_) / h5_name_).string(), e.what());
+  }
   return path;
 }
 
 std::string FieldSeriesWriter::writeDataset(const std::string& path, std::span<const std::int64_t> v, int columns) {
-  write2d(static_cast<hid_t>(file_), path, v.data(), v.size() / columns, columns, H5T_NATIVE_INT64);
+  errno = 0;
+  try {
+    write2d(static_cast<hid_t>(file_), path, v.data(), v.size() / columns, columns, H5T_NATIVE_INT64);
+  } catch (const std::exception& e) {
+    writeFailed((std::filesystem::path(dir_) / h5_name_).string(), e.what());
+  }
   return path;
 }
 
@@ -228,7 +300,10 @@ void FieldSeriesWriter::cellField(const std::string& name, std::span<const doubl
 }
 
 void FieldSeriesWriter::endStep() {
-  H5Fflush(static_cast<hid_t>(file_), H5F_SCOPE_GLOBAL);
+  errno = 0;
+  if (H5Fflush(static_cast<hid_t>(file_), H5F_SCOPE_GLOBAL) < 0)
+    writeFailed((std::filesystem::path(dir_) / h5_name_).string(), "HDF5 cannot flush it");
+  // The XDMF names this step only once its data are flushed.
   writeXdmf();
 }
 
@@ -266,8 +341,18 @@ void FieldSeriesWriter::writeXdmf() const {
       x << "   </Grid>\n";
     }
     x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+    errno = 0;
+    x.close();
+    if (!x) {
+      // A truncated XDMF never replaces the complete one.
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      writeFailed(tmp.string(), "the XDMF file could not be written");
+    }
   }
-  std::filesystem::rename(tmp, final_path);
+  std::error_code ec;
+  std::filesystem::rename(tmp, final_path, ec);
+  if (ec) throw std::runtime_error("cannot rename " + tmp.string() + " to " + final_path.string() + ": " + ec.message());
 }
 
 void FieldSeriesWriter::close() {

@@ -1,7 +1,9 @@
 #include "floe/runner.hpp"
 
 #include <cxxopts.hpp>
+#include <hdf5.h>
 
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -290,6 +292,14 @@ std::string readFile(const std::string& path) {
 
 int runModuleMain(Module& module, int argc, char** argv) {
   std::string prog = argc > 0 ? argv[0] : "floe-module";
+  // A file-size limit (ulimit -f) makes a write fail with EFBIG, reported with the file's name,
+  // instead of killing the module with SIGXFSZ.
+  signal(SIGXFSZ, SIG_IGN);
+  // HDF5 failures are reported as the module's errors, naming the file, without HDF5's error
+  // stack; the library is not shut down at exit, where HDF5 1.10 crashes on a file whose close
+  // failed after a failed write (the module's writers close their files themselves).
+  H5dont_atexit();
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   cxxopts::Options opts(prog, "floe module process (started by `floe run`, or by hand with --connect)");
   opts.add_options()("connect", "orchestrator endpoint (ipc://PATH or tcp://HOST:PORT)",
                      cxxopts::value<std::string>())(

@@ -79,9 +79,7 @@ void Checkpoints::writeState(const fs::path& dir, long long step, int output_ind
 void Checkpoints::makeLatest(long long step) {
   fs::path root = this->root();
   std::error_code ec;
-  {
-    std::ofstream(root / "latest.tmp") << name(step) << "\n";
-  }
+  writeWhole(root / "latest.tmp", name(step) + "\n");
   fs::rename(root / "latest.tmp", root / "latest", ec);
   if (ec) throw RunError("cannot write " + (root / "latest").string() + ": " + ec.message());
   // Keep this checkpoint and the one before it.

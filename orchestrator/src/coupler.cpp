@@ -129,6 +129,9 @@ void installSignalHandlers() {
   usr.sa_flags = SA_RESTART;  // file writes under way go on; ZeroMQ polls see EINTR and poll again
   sigaction(SIGUSR1, &usr, nullptr);
   signal(SIGPIPE, SIG_IGN);
+  // A file-size limit (ulimit -f): a write fails with EFBIG and the run stops naming the file,
+  // instead of SIGXFSZ killing floe (ignored dispositions carry over to the modules too).
+  signal(SIGXFSZ, SIG_IGN);
 }
 
 namespace {

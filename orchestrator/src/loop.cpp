@@ -46,7 +46,9 @@ void TimeLoop::prepareOutput() {
     fs::remove(fs::path(opts_.out_dir) / f, ec);
   if (!opts_.restart) {
     fs::remove_all(fs::path(opts_.out_dir) / "checkpoints", ec);
-    std::ofstream(fs::path(opts_.out_dir) / "scene.yaml") << file_.resolvedYaml();
+    writeWhole(fs::path(opts_.out_dir) / "scene.yaml.tmp", file_.resolvedYaml());
+    fs::rename(fs::path(opts_.out_dir) / "scene.yaml.tmp", fs::path(opts_.out_dir) / "scene.yaml", ec);
+    if (ec) throw RunError("cannot write " + (fs::path(opts_.out_dir) / "scene.yaml").string() + ": " + ec.message());
   }
   results_.create((fs::path(opts_.out_dir) / "results.h5").string(), scene_.name, pos_.dt);
   // The rows so far go into every checkpoint: kept for --checkpoint-every and for one asked

@@ -9,6 +9,7 @@
 // --set values may hold commas ([16, 4, 4]): never split option values.
 #define CXXOPTS_VECTOR_DELIMITER '\0'
 #include <cxxopts.hpp>
+#include <hdf5.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -41,7 +42,9 @@ int usage(FILE* f) {
                "--record stores every exchanged field of every step in DIR/traffic.h5; `floe replay` then runs\n"
                "one module alone on the recorded inputs and compares its outputs (bitwise, or within --tolerance,\n"
                "relative). --checkpoint-every N writes DIR/checkpoints/ every N steps; --restart DIR resumes the\n"
-               "run in DIR (scene: DIR/scene.yaml) from the last one, with a bitwise identical results.h5.\n");
+               "run in DIR (scene: DIR/scene.yaml) from the last one, with a bitwise identical results.h5.\n"
+               "health.retries: N in the scene restarts every module from the last checkpoint when one fails;\n"
+               "SIGUSR1 to floe writes a checkpoint at the next step and the run goes on.\n");
   return f == stderr ? 2 : 0;
 }
 
@@ -49,6 +52,11 @@ int usage(FILE* f) {
 
 int main(int argc, char** argv) {
   using namespace floe::orch;
+  // Every HDF5 failure is reported by floe with the file's name, without HDF5's own error
+  // stack; and the library is not shut down at exit, where HDF5 1.10 crashes on a file whose
+  // close failed after a failed write (disk full, file-size limit). floe closes its files itself.
+  H5dont_atexit();
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   if (argc < 2) return usage(stderr);
   std::string cmd = argv[1];
   if (cmd == "-h" || cmd == "--help" || cmd == "help") return usage(stdout);

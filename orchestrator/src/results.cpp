@@ -170,17 +170,24 @@ void ResultsFile::replay(std::span<const double> history, std::span<const double
 
 void ResultsFile::close() {
   if (file_ < 0) return;
+  std::error_code ec;
+  if (broken_) {
+    // After a failed write HDF5 cannot close the file (it would flush again, and 1.10 crashes
+    // at exit on a file whose close failed: floe calls H5dont_atexit): it is left open, unused.
+    file_ = -1;
+    sets_.clear();
+    std::filesystem::remove(part_, ec);
+    return;
+  }
   for (long long s : sets_) H5Dclose(s);
   sets_.clear();
   errno = 0;
   herr_t st = H5Fclose(file_);
   file_ = -1;
-  std::error_code ec;
-  if (st < 0 || broken_) {
+  if (st < 0) {
     // Never rename a file whose writes failed into the name of a complete one.
     std::filesystem::remove(part_, ec);
-    if (!broken_) failed("HDF5 cannot close it");
-    return;
+    failed("HDF5 cannot close it");
   }
   std::filesystem::rename(part_, path_, ec);
   if (ec) throw std::runtime_error("cannot rename " + part_ + " to " + path_ + ": " + ec.message());

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -28,6 +29,10 @@ class ModuleFailure : public RunError {
   std::string module_;
   long long step_;
 };
+
+// Writes `text` to `path` (a temporary name: the caller renames it when complete); a failed
+// write (disk full, file-size limit) removes it and is a RunError naming the file.
+void writeWhole(const std::filesystem::path& path, const std::string& text);
 
 inline std::string fmtTime(double t) {
   char b[32];

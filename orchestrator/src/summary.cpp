@@ -1,6 +1,8 @@
 #include "summary.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -8,6 +10,20 @@
 #include "floe/json.hpp"
 
 namespace floe::orch {
+
+void writeWhole(const std::filesystem::path& path, const std::string& text) {
+  errno = 0;
+  std::ofstream f(path);
+  f << text;
+  f.close();
+  if (!f) {
+    int e = errno;
+    std::error_code ec;
+    std::filesystem::remove(path, ec);
+    throw RunError("cannot write " + path.string() + (e ? std::string(": ") + std::strerror(e) : std::string()) +
+                   (e == ENOSPC || e == EFBIG || e == EDQUOT ? " (the disk is full or a file-size limit was hit)" : ""));
+  }
+}
 
 ModuleResults finalizeModules(Links& links, double timeout_s) {
   ModuleResults results;
@@ -47,8 +63,10 @@ void writeSummary(const SceneFile& file, const std::string& out_dir, const RunTo
     }
   namespace fs = std::filesystem;
   fs::path tmp = fs::path(out_dir) / "summary.json.tmp";
-  std::ofstream(tmp) << o.str() << "\n";
-  fs::rename(tmp, fs::path(out_dir) / "summary.json");
+  writeWhole(tmp, o.str() + "\n");
+  std::error_code ec;
+  fs::rename(tmp, fs::path(out_dir) / "summary.json", ec);
+  if (ec) throw RunError("cannot write " + (fs::path(out_dir) / "summary.json").string() + ": " + ec.message());
   std::fprintf(stderr, "floe: %lld steps, %s s simulated, %.3f s wall; wrote %s/summary.json\n", run.steps,
                fmtTime(run.steps * run.dt).c_str(), run.wall_s, out_dir.c_str());
 }

@@ -4,7 +4,8 @@
 //    and field files are those of an uninterrupted run; a failure that repeats at the same step
 //    after a restore stops the run;
 //  - SIGUSR1 to floe writes a checkpoint and the run goes on;
-//  - results.h5 is read (C++ HDF5, h5py) while floe writes it; plot_ice_load.py --watch.
+//  - results.h5 is read (C++ HDF5, h5py) while floe writes it; plot_ice_load.py --watch;
+//  - a file-size limit (ulimit -f) stops the run naming the file, and --restart recovers bitwise.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -81,6 +82,31 @@ TEST_CASE("health.retries: modules killed twice and stopped once are survived, r
   CHECK(jsonNumber(summary, "steps") == 12000);
   requireSameOutputs(run, dir + "/ref");
   CHECK(jsonNumber(readFile(dir + "/ref/summary.json"), "retries") == 0);
+}
+
+TEST_CASE("health.retries: the PD module of the cracking plate killed twice, results bitwise", "[faults][pd]") {
+  std::string dir = tempDir("retries-pd");
+  auto plate = [&](const std::string& out, const std::string& extra) {
+    return bin("floe") + " run " + source("configs/plate_crack_pd.yaml") + " --out " + out +
+           " --quiet --set time.steps=1200 --set output.fields=200 --set modules.pd.threads=1 " + extra;
+  };
+  REQUIRE(sh(plate(dir + "/ref", "")).status == 0);
+  const std::string run = dir + "/run", log = dir + "/run.log";
+  std::string cmd = "(";
+  cmd += plate(run, "--checkpoint-every 200 --set health.retries=3");
+  Result r = sh(cmd + " > " + log + " 2>&1 & FP=$!; " + afterRestart(run, log, 0) +
+                "pkill -KILL -P $FP -f 'name p[d]'; " + afterRestart(run, log, 1) +
+                "pkill -KILL -P $FP -f 'name p[d]'; wait $FP; echo rc=$?; cat " + log + ") 2>&1");
+  INFO(r.output);
+  REQUIRE(r.output.find("rc=0") != std::string::npos);
+  CHECK(count(r.output, "(health.retries): module 'pd' (floe-pd, pid ") == 2);
+  CHECK(count(r.output, "was killed by signal 9 (SIGKILL) at step") == 2);
+  CHECK(jsonNumber(readFile(run + "/summary.json"), "retries") == 2);
+  CHECK(readFile(run + "/results.h5") == readFile(dir + "/ref/results.h5"));
+  Result d = sh("h5diff " + run + "/pd_fields.h5 " + dir + "/ref/pd_fields.h5");
+  INFO(d.output);
+  CHECK(d.status == 0);
+  CHECK(readFile(run + "/pd.xdmf") == readFile(dir + "/ref/pd.xdmf"));
 }
 
 TEST_CASE("health.retries: retries used up, or a failure that repeats at the same step, stop the run", "[faults]") {
@@ -190,4 +216,71 @@ TEST_CASE("results.h5 is read while floe writes it, and plot_ice_load.py --watch
   CHECK(std::filesystem::exists(out + "/ice_load.png"));
   CHECK_FALSE(std::filesystem::exists(out + "/results.h5.part"));
   CHECK(readDataset(out + "/results.h5", "/time").size() == 1201);  // every row (interval 10, and step 0)
+}
+
+namespace {
+
+// Every file under `dir` whose name ends with `suffix`.
+std::vector<std::string> filesEnding(const std::string& dir, const std::string& suffix) {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    std::string p = e.path().string();
+    if (p.size() >= suffix.size() && p.compare(p.size() - suffix.size(), suffix.size(), suffix) == 0) out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a file-size limit stops the run naming the file; the last checkpoint restarts it bitwise", "[faults]") {
+  std::string dir = tempDir("fsize");
+  SECTION("results.h5 reaches the limit") {
+    const std::string steps = "--set time.steps=20000 --set output.fields=1000";
+    REQUIRE(sh(oscillators(dir + "/ref", steps)).status == 0);
+    const std::string run = dir + "/run";
+    // ulimit -f 600: 300 KiB in /bin/sh (dash: 512-byte blocks), 600 KiB in bash; floe and
+    // the modules ignore SIGXFSZ, so the write fails with EFBIG.
+    Result r = sh("(ulimit -f 600; " + oscillators(run, steps + " --checkpoint-every 1000") + ")");
+    INFO(r.output);
+    CHECK(r.status == 1);
+    CHECK(r.output.find("floe: error: cannot write " + run + "/results.h5.part: ") != std::string::npos);
+    CHECK(r.output.find("(File too large); the disk is full or a file-size limit was hit") != std::string::npos);
+    CHECK(r.output.find("HDF5-DIAG") == std::string::npos);  // one message, not HDF5's stack
+    CHECK_FALSE(std::filesystem::exists(run + "/summary.json"));
+    CHECK_FALSE(std::filesystem::exists(run + "/results.h5.part"));
+    CHECK(filesEnding(run, ".tmp").empty());
+    // results.h5 is the complete copy of an earlier flush.
+    std::vector<double> t = readDataset(run + "/results.h5", "/time");
+    CHECK(!t.empty());
+    CHECK(t.size() < 20001);
+    std::string latest = readFile(run + "/checkpoints/latest");
+    REQUIRE(!latest.empty());
+    CHECK(std::filesystem::exists(run + "/checkpoints/" + latest.substr(0, latest.size() - 1) + "/orchestrator.h5"));
+    // Space back (no limit): --restart ends bitwise as the uninterrupted run.
+    Result again = sh(bin("floe") + " run --restart " + run + " --quiet");
+    INFO(again.output);
+    REQUIRE(again.status == 0);
+    requireSameOutputs(run, dir + "/ref");
+  }
+  SECTION("a module's field file reaches the limit") {
+    const std::string steps = "--set time.steps=8000 --set output.fields=10 --set output.interval=100";
+    REQUIRE(sh(oscillators(dir + "/ref", steps)).status == 0);
+    const std::string run = dir + "/run";
+    Result r = sh("(ulimit -f 700; " + oscillators(run, steps + " --checkpoint-every 1000") + ")");
+    INFO(r.output);
+    CHECK(r.status == 1);
+    CHECK(r.output.find("failed at step") != std::string::npos);
+    CHECK(r.output.find(": cannot write " + run + "/") != std::string::npos);
+    CHECK(r.output.find("_fields.h5: HDF5 cannot") != std::string::npos);
+    CHECK(r.output.find("the disk is full or a file-size limit was hit") != std::string::npos);
+    CHECK(r.output.find("HDF5-DIAG") == std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(run + "/summary.json"));
+    CHECK(readFile(run + "/left.xdmf").find("</Xdmf>") != std::string::npos);  // the XDMF is whole
+    // The damaged field file is repaired from the checkpoint by the restart.
+    Result again = sh(bin("floe") + " run --restart " + run + " --quiet");
+    INFO(again.output);
+    REQUIRE(again.status == 0);
+    CHECK(again.output.find("was damaged by a failed write; its ") != std::string::npos);
+    requireSameOutputs(run, dir + "/ref");
+  }
 }
