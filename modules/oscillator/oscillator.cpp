@@ -2,6 +2,8 @@
 
 #include "floe/checkpoint.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -48,6 +50,7 @@ void Oscillator::configure(const Params& p) {
   c_.initial_displacement = p.numbers("initial_displacement", std::vector<double>(c_.masses, 0.0), c_.masses);
   c_.initial_velocity = p.numbers("initial_velocity", std::vector<double>(c_.masses, 0.0), c_.masses);
   c_.abort_at_step = p.integer("abort_at_step", -1, -1, 1000000000000LL);
+  c_.hang_at_step = p.integer("hang_at_step", -1, -1, 1000000000000LL);
 }
 
 void Oscillator::setup() {
@@ -85,6 +88,8 @@ void Oscillator::readData(const std::string& mesh, const std::string& field, std
 
 void Oscillator::advance(const StepInfo& step) {
   if (static_cast<long long>(step.step) == c_.abort_at_step) std::abort();
+  if (static_cast<long long>(step.step) == c_.hang_at_step)
+    for (;;) pause();
   chainForces(c_, u_, f_);
   const int k = c_.coupleNode();
   if (c_.coupling_stiffness > 0) {

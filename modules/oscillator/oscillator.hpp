@@ -34,6 +34,8 @@ struct Chain {
   // Fault injection for the orchestrator's health tests: abort() (SIGABRT) in step N, every
   // time the step is reached (a deterministic crash); -1: never.
   long long abort_at_step = -1;
+  // ... and a hang: in step N the module stops answering (sleeps until a signal ends it).
+  long long hang_at_step = -1;
 
   int coupleNode() const { return couple == "end" ? masses - 1 : 0; }
 };

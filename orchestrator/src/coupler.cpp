@@ -40,6 +40,10 @@ class Coupler {
 
   ~Coupler() { teardown("the orchestrator is shutting down"); }
 
+  // Whether this attempt got as far as the output directory (before it, DIR may hold the
+  // checkpoints of an earlier run in the same directory).
+  bool outputPrepared() const { return output_prepared_; }
+
   int run() {
     tuneAllocator();
     links_.launch(opts_.replay_module);
@@ -58,6 +62,7 @@ class Coupler {
       return checked("dt " + fmtTime(pos_.dt) + " s, " + std::to_string(plan_.steps) +
                      " steps; meshes and mappings built");
     loop_.prepareOutput();
+    output_prepared_ = true;
     loop_.run();
     finish();
     return 0;
@@ -104,6 +109,7 @@ class Coupler {
 
   Clock::time_point run_start_;
   long long retries_;
+  bool output_prepared_ = false;
   const SceneFile& file_;
   const Scene& scene_;
   RunOptions opts_;
@@ -163,6 +169,7 @@ int runScene(const SceneFile& file, const Scene& scene, const RunOptions& option
   }
   const auto started = Clock::now();
   long long retries = 0, last_step = -2;
+  bool prepared = false;  // this run's output directory (and so its checkpoints) exists
   for (;;) {
     Coupler c(file, scene, opts, retries, started);
     try {
@@ -180,7 +187,8 @@ int runScene(const SceneFile& file, const Scene& scene, const RunOptions& option
       last_step = e.step();
       namespace fs = std::filesystem;
       fs::path latest = fs::path(opts.out_dir) / "checkpoints" / "latest";
-      opts.restart = opts.restart || fs::exists(latest);
+      prepared = prepared || c.outputPrepared();
+      opts.restart = options.restart || (prepared && fs::exists(latest));
       std::string from = "step 0 (no checkpoint yet)";
       if (opts.restart) {
         std::string name;

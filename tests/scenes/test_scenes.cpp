@@ -85,7 +85,8 @@ std::set<std::string> declaredResults(const std::string& exec) {
 
 // The summary.json members the orchestrator writes itself (orchestrator/src: the run's summary),
 // beside the modules' results.
-const std::set<std::string> kOrchestratorKeys = {"scene", "steps", "dt", "simulated_s", "wall_s", "stable_dt", "stopped_by"};
+const std::set<std::string> kOrchestratorKeys = {"scene",  "steps",     "dt",         "simulated_s",
+                                                  "wall_s", "stable_dt", "stopped_by", "retries"};
 
 // Declared results that no shipped scene's short run produces, each with where it is tested.
 const std::set<std::string> kNotInAnyScene = {

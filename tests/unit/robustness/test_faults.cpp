@@ -123,6 +123,17 @@ TEST_CASE("health.retries: retries used up, or a failure that repeats at the sam
   CHECK(det.output.find("again at the same step as before the restore: a failure that repeats after a restore is not retried") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(dir + "/det/summary.json"));
 
+  // A hang (no answer within health.timeout_s) is retried the same way, and stops the same way.
+  Result hang = sh(oscillators(dir + "/hang", "--set time.steps=3000 --checkpoint-every 500 --set health.retries=3 "
+                                              "--set health.timeout_s=1 --set modules.left.hang_at_step=777"));
+  INFO(hang.output);
+  CHECK(hang.status == 1);
+  CHECK(count(hang.output, "floe: retry ") == 1);
+  CHECK(hang.output.find("retry 1 of 3 (health.retries): module 'left'") != std::string::npos);
+  CHECK(hang.output.find("did not answer within 1 s (health.timeout_s) at step 777 (") != std::string::npos);
+  CHECK(hang.output.find("restarting every module from " + dir + "/hang/checkpoints/step_500") != std::string::npos);
+  CHECK(hang.output.find("again at the same step as before the restore") != std::string::npos);
+
   // Before the first checkpoint, a retry starts the run again from step 0; with health.retries
   // used up the next failure ends the run, naming the limit.
   Result early = sh(oscillators(dir + "/early", "--set time.steps=3000 --set health.retries=1 "
