@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -165,6 +166,21 @@ Checkpoints::Restored Checkpoints::restore(ResultsFile& results) {
   if (opts_.checkpoint_every == 0) opts_.checkpoint_every = static_cast<long long>(r->scalar("checkpoint_every"));
   results.replay(r->doubles("rows"), r->doubles("flushes"));
   last_ = latest;
+  // The newest complete checkpoint before it is the one the next checkpoint removes, as in the
+  // uninterrupted run (restarts and retries leave no more checkpoints behind than it does).
+  previous_.clear();
+  long long best = -1;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(root(), ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind("step_", 0) != 0 || !fs::exists(e.path() / "orchestrator.h5")) continue;
+    char* end = nullptr;
+    long long s = std::strtoll(n.c_str() + 5, &end, 10);
+    if (*end == '\0' && s < step && s > best) {
+      best = s;
+      previous_ = n;
+    }
+  }
   std::fprintf(stderr, "floe: restarted from %s (step %lld, t = %s s)\n", dir.string().c_str(), step,
                fmtTime(step * pos_.dt).c_str());
   return restored;

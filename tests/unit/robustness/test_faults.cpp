@@ -80,6 +80,11 @@ TEST_CASE("health.retries: modules killed twice and stopped once are survived, r
   std::string summary = readFile(run + "/summary.json");
   CHECK(jsonNumber(summary, "retries") == 3);
   CHECK(jsonNumber(summary, "steps") == 12000);
+  // As many checkpoints are left as by an uninterrupted run: the last two.
+  int checkpoints = 0;
+  for (const auto& e : std::filesystem::directory_iterator(run + "/checkpoints"))
+    checkpoints += e.path().filename().string().rfind("step_", 0) == 0;
+  CHECK(checkpoints == 2);
   requireSameOutputs(run, dir + "/ref");
   CHECK(jsonNumber(readFile(dir + "/ref/summary.json"), "retries") == 0);
 }
