@@ -1,7 +1,9 @@
 // Field output shared by all modules: one HDF5 file and one XDMF file per module instance,
 // DIR/<name>_fields.h5 and DIR/<name>.xdmf, a temporal collection that ParaView opens
-// directly. Each output step is flushed, so a run that dies leaves a readable file up to its
-// last output.
+// directly. The HDF5 file is closed after each output step (and reopened, without HDF5's file
+// lock, for the next one), and the XDMF is replaced after it: between outputs both are
+// complete, so ParaView or h5py open a running run, and a run that dies leaves a readable
+// file up to its last output.
 #pragma once
 
 #include <cstdint>
@@ -27,7 +29,7 @@ class FieldSeriesWriter {
   // returns Resumed (the mesh is already in the file).
   enum class Opened { Fresh, Resumed };
   Opened open(const std::string& dir, const std::string& name);
-  bool isOpen() const { return file_ >= 0; }
+  bool isOpen() const { return open_; }
 
   // Restart support. snapshot(): the writer's state (outputs written so far) as text, for a
   // module checkpoint: "" when nothing was written yet, and the restored state itself between
@@ -60,8 +62,13 @@ class FieldSeriesWriter {
   std::string writeDataset(const std::string& path, std::span<const double> values, int columns);
   std::string writeDataset(const std::string& path, std::span<const std::int64_t> values, int columns);
   void writeXdmf() const;
+  // The HDF5 file of an open series: reopened for writing (attach) and closed after each
+  // output step (detach).
+  void attach();
+  void detach();
 
-  long long file_ = -1;  // hid_t
+  bool open_ = false;    // a series is open (its file may be closed between outputs)
+  long long file_ = -1;  // hid_t, while attached
   std::string dir_, name_, h5_name_;
   Topology topology_ = Topology::Polyvertex;
   std::string mesh_points_, mesh_cells_;

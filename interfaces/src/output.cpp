@@ -38,6 +38,29 @@ int nodesPerCell(Topology t) {
   return 1;
 }
 
+// A failed write, naming the file ("disk full?" where errno says so).
+[[noreturn]] void writeFailed(const std::string& file, const std::string& what) {
+  int e = errno;
+  throw std::runtime_error("cannot write " + file + ": " + what +
+                           (e ? std::string(" (") + std::strerror(e) + ")" : std::string()) +
+                           (e == ENOSPC || e == EFBIG || e == EDQUOT ? "; the disk is full or a file-size limit was hit"
+                                                                     : ""));
+}
+
+// DIR/<name>_fields.h5.writing exists while the file is open for writing: found by a restart, it
+// says the run stopped in the middle of an output (killed, or a write failed), so the file is
+// repaired from the checkpointed outputs instead of trusted.
+std::string writingMarker(const std::string& path) { return path + ".writing"; }
+
+// File access for the writer: without HDF5's file lock, so that a reader holding the file
+// open between two outputs (ParaView, h5py) does not make the next output fail. Readers see
+// the file closed and complete between outputs.
+hid_t unlockedAccess() {
+  hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_file_locking(fapl, 0, 1);
+  return fapl;
+}
+
 void ensureGroups(hid_t file, const std::string& path) {
   // Creates every parent group of a dataset path "/a/b/c".
   std::size_t pos = 0;
@@ -67,6 +90,52 @@ void write2d(hid_t file, const std::string& path, const T* data, std::size_t row
   if (st < 0) throw std::runtime_error("HDF5: cannot write dataset " + path);
 }
 
+// A file whose superblock (version 0, as H5Fcreate writes it by default) stores an end of file
+// beyond its size, by less than 1 GiB, is padded with zeros to that size. Returns whether it was.
+bool padToStoredEof(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char sb[48] = {};
+  if (!in.read(reinterpret_cast<char*>(sb), sizeof sb)) return false;
+  static const unsigned char signature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+  if (std::memcmp(sb, signature, 8) != 0 || sb[8] != 0 || sb[13] != 8) return false;  // v0, 8-byte addresses
+  std::uint64_t eof = 0;
+  for (int i = 7; i >= 0; --i) eof = (eof << 8) | sb[40 + i];  // end-of-file address, little-endian
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec || eof <= size || eof - size > (std::uint64_t(1) << 30)) return false;
+  in.close();
+  std::filesystem::resize_file(path, eof, ec);
+  return !ec;
+}
+
+// Whether field file `path` opens read-only and every output from `steps` and mesh from
+// `meshes` on (those written after the checkpoint, to be dropped) has a readable object header.
+bool laterOutputsReadable(const std::string& path, std::size_t steps, int meshes) {
+  hid_t fapl = unlockedAccess();
+  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl);
+  H5Pclose(fapl);
+  if (f < 0) return false;
+  bool ok = true;
+  std::vector<std::string> later;
+  for (std::size_t i = steps;; ++i) {
+    std::string g = "/step_" + std::to_string(i);
+    if (H5Lexists(f, g.c_str(), H5P_DEFAULT) <= 0) break;
+    later.push_back(g);
+  }
+  if (H5Lexists(f, "/mesh", H5P_DEFAULT) > 0)
+    for (int v = meshes;; ++v) {
+      std::string g = "/mesh/" + std::to_string(v);
+      if (H5Lexists(f, g.c_str(), H5P_DEFAULT) <= 0) break;
+      later.push_back(g);
+    }
+  for (const std::string& g : later) {
+    H5O_info_t info;
+    ok = ok && H5Oget_info_by_name2(f, g.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT) >= 0;
+  }
+  H5Fclose(f);
+  return ok;
+}
+
 // The meshes 0 .. meshes-1 and outputs 0 .. steps-1 of field file `path` into a new file that
 // replaces it (the repair of a file damaged by a failed write).
 void copyOutputs(const std::string& path, int meshes, std::size_t steps) {
@@ -84,23 +153,33 @@ void copyOutputs(const std::string& path, int meshes, std::size_t steps) {
   std::vector<std::string> objects;
   for (int v = 0; v < meshes; ++v) objects.push_back("/mesh/" + std::to_string(v));
   for (std::size_t i = 0; i < steps; ++i) objects.push_back("/step_" + std::to_string(i));
+  // Every checkpointed output must be there: a mesh version only where the series has one.
   std::string bad;
-  for (const std::string& o : objects)
-    if (H5Lexists(src, o.substr(0, o.find('/', 1)).c_str(), H5P_DEFAULT) > 0 && H5Lexists(src, o.c_str(), H5P_DEFAULT) > 0 &&
-        H5Ocopy(src, o.c_str(), dst, o.c_str(), H5P_DEFAULT, lcpl) < 0 && bad.empty())
+  for (const std::string& o : objects) {
+    if (!bad.empty()) break;
+    const std::string top = o.substr(0, o.find('/', 1));
+    const bool mesh = top == "/mesh";
+    if (mesh && H5Lexists(src, "/mesh", H5P_DEFAULT) == 0) continue;  // (a series without a mesh)
+    if (H5Lexists(src, top.c_str(), H5P_DEFAULT) <= 0 || H5Lexists(src, o.c_str(), H5P_DEFAULT) <= 0 ||
+        H5Ocopy(src, o.c_str(), dst, o.c_str(), H5P_DEFAULT, lcpl) < 0)
       bad = o;
+  }
   H5Pclose(lcpl);
   H5Fclose(src);
   herr_t st = H5Fclose(dst);
   std::error_code ec;
   if (!bad.empty() || st < 0) {
     std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot resume field output: " + path + " is damaged (" +
-                             (bad.empty() ? "cannot write " + tmp : bad + " cannot be read") + ")");
+    throw std::runtime_error("cannot resume field output: " + path + " was left incomplete by a failed write or a stop "
+                             "during an output, and " +
+                             (bad.empty() ? "its repair cannot be written to " + tmp
+                                          : "its checkpointed output " + bad + " cannot be read back") +
+                             " (results.h5 and the checkpoints are intact; the field outputs before the checkpoint "
+                             "are lost with this file)");
   }
   std::filesystem::rename(tmp, path, ec);
   if (ec) throw std::runtime_error("cannot resume field output: cannot rename " + tmp + ": " + ec.message());
-  std::fprintf(stderr, "warning: %s was damaged by a failed write; its %zu checkpointed outputs were copied to a new file\n",
+  std::fprintf(stderr, "warning: %s was left incomplete (a failed write, or the run stopped during an output); its %zu checkpointed outputs were copied to a new file\n",
                path.c_str(), steps);
 }
 
@@ -125,12 +204,52 @@ FieldSeriesWriter::Opened FieldSeriesWriter::open(const std::string& dir, const 
   name_ = name;
   h5_name_ = name + "_fields.h5";
   std::string path = (std::filesystem::path(dir) / h5_name_).string();
-  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file_ < 0) throw std::runtime_error("cannot create " + path);
+  errno = 0;
+  hid_t fapl = unlockedAccess();
+  std::ofstream(writingMarker(path)).close();
+  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  H5Pclose(fapl);
+  if (file_ < 0) writeFailed(path, "cannot create it");
+  open_ = true;
   steps_.clear();
   mesh_version_ = 0;
   n_points_ = n_cells_ = 0;
   return Opened::Fresh;
+}
+
+void FieldSeriesWriter::attach() {
+  if (file_ >= 0) return;
+  if (!open_) throw std::runtime_error("FieldSeriesWriter: write before open");
+  std::string path = (std::filesystem::path(dir_) / h5_name_).string();
+  errno = 0;
+  {
+    std::ofstream marker(writingMarker(path));
+    marker.close();
+    if (!marker) writeFailed(writingMarker(path), "cannot create it");
+  }
+  hid_t fapl = unlockedAccess();
+  file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl);
+  H5Pclose(fapl);
+  if (file_ < 0) writeFailed(path, "cannot reopen it for the next output");
+}
+
+void FieldSeriesWriter::detach() {
+  if (file_ < 0) return;
+  const hid_t f = static_cast<hid_t>(file_);
+  errno = 0;
+  // Flushed first: a flush that fails (disk full) leaves the file as its last complete output
+  // left it, apart from links to objects that never reached it (resume() repairs that), where a
+  // close that fails half-way may leave a file HDF5 cannot open. It is then not closed.
+  if (H5Fflush(f, H5F_SCOPE_GLOBAL) < 0) {
+    file_ = -1;
+    writeFailed((std::filesystem::path(dir_) / h5_name_).string(), "HDF5 cannot flush it");
+  }
+  herr_t st = H5Fclose(f);
+  file_ = -1;
+  const std::string path = (std::filesystem::path(dir_) / h5_name_).string();
+  if (st < 0) writeFailed(path, "HDF5 cannot close it");
+  std::error_code ec;
+  std::filesystem::remove(writingMarker(path), ec);  // complete
 }
 
 void FieldSeriesWriter::restore(const std::string& snapshot) {
@@ -140,7 +259,7 @@ void FieldSeriesWriter::restore(const std::string& snapshot) {
 
 std::string FieldSeriesWriter::snapshot() const {
   if (!restored_.empty()) return restored_;
-  if (file_ < 0) return "";
+  if (!open_) return "";
   std::ostringstream o;
   o << "floe-fields 1\n" << static_cast<int>(topology_) << " " << mesh_version_ << " " << n_points_ << " " << n_cells_
     << " " << (mesh_points_.empty() ? "-" : mesh_points_) << " " << (mesh_cells_.empty() ? "-" : mesh_cells_) << "\n"
@@ -193,48 +312,47 @@ void FieldSeriesWriter::resume(const std::string& dir, const std::string& name, 
   h5_name_ = name + "_fields.h5";
   std::string path = (std::filesystem::path(dir) / h5_name_).string();
   if (!std::filesystem::exists(path)) throw std::runtime_error("cannot resume field output: " + path + " is missing");
-  file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-  if (file_ < 0) throw std::runtime_error("cannot resume field output: cannot open " + path);
-  // Outputs written after the checkpoint are dropped: the restarted run writes them again.
-  hid_t f = static_cast<hid_t>(file_);
-  bool damaged = false;
-  for (std::size_t i = steps_.size();; ++i) {
-    std::string g = "/step_" + std::to_string(i);
-    if (H5Lexists(f, g.c_str(), H5P_DEFAULT) <= 0) break;
-    damaged |= H5Ldelete(f, g.c_str(), H5P_DEFAULT) < 0;
+  // A write that failed (disk full, file-size limit) can leave the file with links to objects
+  // that never reached it, or an end of file beyond its bytes: it is then repaired by copying
+  // the checkpointed outputs into a new file, which replaces it. Looked at read-only first.
+  bool damaged = std::filesystem::exists(writingMarker(path));
+  damaged = padToStoredEof(path) || damaged;
+  if (!damaged) damaged = !laterOutputsReadable(path, steps_.size(), mesh_version_);
+  if (!damaged) {
+    hid_t fapl = unlockedAccess();
+    file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl);
+    H5Pclose(fapl);
+    damaged = file_ < 0;
   }
-  if (H5Lexists(f, "/mesh", H5P_DEFAULT) > 0)
-    for (int v = mesh_version_;; ++v) {
-      std::string g = "/mesh/" + std::to_string(v);
+  if (!damaged) {
+    // Outputs written after the checkpoint are dropped: the restarted run writes them again.
+    hid_t f = static_cast<hid_t>(file_);
+    for (std::size_t i = steps_.size();; ++i) {
+      std::string g = "/step_" + std::to_string(i);
       if (H5Lexists(f, g.c_str(), H5P_DEFAULT) <= 0) break;
       damaged |= H5Ldelete(f, g.c_str(), H5P_DEFAULT) < 0;
     }
-  if (damaged) {
-    // A write that failed (disk full, file-size limit) left links to objects that never reached
-    // the file: the checkpointed outputs are copied into a new file, which replaces it.
-    H5Fclose(f);
-    file_ = -1;
-    copyOutputs(path, mesh_version_, steps_.size());
-    file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    if (file_ < 0) throw std::runtime_error("cannot resume field output: cannot open " + path);
+    if (H5Lexists(f, "/mesh", H5P_DEFAULT) > 0)
+      for (int v = mesh_version_;; ++v) {
+        std::string g = "/mesh/" + std::to_string(v);
+        if (H5Lexists(f, g.c_str(), H5P_DEFAULT) <= 0) break;
+        damaged |= H5Ldelete(f, g.c_str(), H5P_DEFAULT) < 0;
+      }
+    if (damaged) {
+      H5Fclose(f);
+      file_ = -1;
+    }
   }
+  if (damaged) copyOutputs(path, mesh_version_, steps_.size());
+  open_ = true;
+  detach();
+  std::error_code ec;
+  std::filesystem::remove(writingMarker(path), ec);  // consistent again
   writeXdmf();
 }
 
-namespace {
-
-// A failed write, naming the file ("disk full?" where errno says so).
-[[noreturn]] void writeFailed(const std::string& file, const std::string& what) {
-  int e = errno;
-  throw std::runtime_error("cannot write " + file + ": " + what +
-                           (e ? std::string(" (") + std::strerror(e) + ")" : std::string()) +
-                           (e == ENOSPC || e == EFBIG || e == EDQUOT ? "; the disk is full or a file-size limit was hit"
-                                                                     : ""));
-}
-
-}  // namespace
-
 std::string FieldSeriesWriter::writeDataset(const std::string& path, std::span<const double> v, int columns) {
+  attach();
   errno = 0;
   try {
     write2d(static_cast<hid_t>(file_), path, v.data(), v.size() / columns, columns, H5T_NATIVE_DOUBLE);
@@ -245,6 +363,7 @@ std::string FieldSeriesWriter::writeDataset(const std::string& path, std::span<c
 }
 
 std::string FieldSeriesWriter::writeDataset(const std::string& path, std::span<const std::int64_t> v, int columns) {
+  attach();
   errno = 0;
   try {
     write2d(static_cast<hid_t>(file_), path, v.data(), v.size() / columns, columns, H5T_NATIVE_INT64);
@@ -256,7 +375,7 @@ std::string FieldSeriesWriter::writeDataset(const std::string& path, std::span<c
 
 void FieldSeriesWriter::setMesh(std::span<const double> points, Topology topology,
                                 std::span<const std::int64_t> cells) {
-  if (file_ < 0) throw std::runtime_error("FieldSeriesWriter: setMesh before open");
+  if (!open_) throw std::runtime_error("FieldSeriesWriter: setMesh before open");
   topology_ = topology;
   int k = nodesPerCell(topology);
   n_points_ = points.size() / 3;
@@ -280,7 +399,7 @@ void FieldSeriesWriter::setMesh(std::span<const double> points, Topology topolog
 }
 
 void FieldSeriesWriter::beginStep(double time) {
-  if (file_ < 0) throw std::runtime_error("FieldSeriesWriter: beginStep before open");
+  if (!open_) throw std::runtime_error("FieldSeriesWriter: beginStep before open");
   steps_.push_back(Step{time, mesh_points_, mesh_cells_, n_points_, n_cells_, {}});
 }
 
@@ -300,10 +419,9 @@ void FieldSeriesWriter::cellField(const std::string& name, std::span<const doubl
 }
 
 void FieldSeriesWriter::endStep() {
-  errno = 0;
-  if (H5Fflush(static_cast<hid_t>(file_), H5F_SCOPE_GLOBAL) < 0)
-    writeFailed((std::filesystem::path(dir_) / h5_name_).string(), "HDF5 cannot flush it");
-  // The XDMF names this step only once its data are flushed.
+  // Closed until the next output (readers open it meanwhile); the XDMF names this step only
+  // once its data are in the closed file.
+  detach();
   writeXdmf();
 }
 
@@ -356,10 +474,12 @@ void FieldSeriesWriter::writeXdmf() const {
 }
 
 void FieldSeriesWriter::close() {
-  if (file_ >= 0) {
-    H5Fclose(static_cast<hid_t>(file_));
-    file_ = -1;
+  if (file_ >= 0 && H5Fclose(static_cast<hid_t>(file_)) >= 0) {
+    std::error_code ec;
+    std::filesystem::remove(writingMarker((std::filesystem::path(dir_) / h5_name_).string()), ec);
   }
+  file_ = -1;
+  open_ = false;
 }
 
 }  // namespace floe

@@ -4,7 +4,8 @@
 //    and field files are those of an uninterrupted run; a failure that repeats at the same step
 //    after a restore stops the run;
 //  - SIGUSR1 to floe writes a checkpoint and the run goes on;
-//  - results.h5 is read (C++ HDF5, h5py) while floe writes it; plot_ice_load.py --watch;
+//  - results.h5 and the field files are read (C++ HDF5, h5py) while floe writes them;
+//    plot_ice_load.py --watch;
 //  - a file-size limit (ulimit -f) stops the run naming the file, and --restart recovers bitwise.
 #include <catch2/catch.hpp>
 
@@ -218,6 +219,27 @@ TEST_CASE("results.h5 is read while floe writes it, and plot_ice_load.py --watch
   INFO(py.output);
   CHECK(py.status == 0);
   CHECK(py.output.find("rows ") != std::string::npos);
+  // The field files too, as ParaView reads them: every dataset the XDMF names is in the HDF5
+  // file (which the modules close between outputs; tried again if opened during one).
+  const std::string fields_check =
+      "import h5py, re, sys, time\n"
+      "for attempt in range(20):\n"
+      "    try:\n"
+      "        for m in ('pd', 'hull'):\n"
+      "            x = open('" + out + "/' + m + '.xdmf').read()\n"
+      "            names = re.findall(r'_fields.h5:(/[^<]+)<', x)\n"
+      "            with h5py.File('" + out + "/' + m + '_fields.h5', 'r') as f:\n"
+      "                n = sum(f[p].size > 0 for p in names)\n"
+      "            print(m, 'datasets', n, 'of', len(names))\n"
+      "            assert n == len(names) and n > 0\n"
+      "        sys.exit(0)\n"
+      "    except (OSError, KeyError) as e:\n"
+      "        print('retry:', e); time.sleep(0.2)\n"
+      "sys.exit(1)\n";
+  writeFile(dir + "/fields_check.py", fields_check);
+  Result fields = sh("env -u HDF5_USE_FILE_LOCKING /usr/bin/python3 " + dir + "/fields_check.py");
+  INFO(fields.output);
+  CHECK(fields.status == 0);
   CHECK_FALSE(std::filesystem::exists(out + "/summary.json"));  // still running: read mid-run
   CHECK(std::filesystem::exists(out + "/results.h5.part"));
 
@@ -296,7 +318,8 @@ TEST_CASE("a file-size limit stops the run naming the file; the last checkpoint 
     Result again = sh(bin("floe") + " run --restart " + run + " --quiet");
     INFO(again.output);
     REQUIRE(again.status == 0);
-    CHECK(again.output.find("was damaged by a failed write; its ") != std::string::npos);
+    CHECK(again.output.find("was left incomplete (a failed write, or the run stopped during an output); its ") !=
+          std::string::npos);
     requireSameOutputs(run, dir + "/ref");
   }
 }
