@@ -34,7 +34,7 @@ void ResultsFile::create(const std::string& path, const std::string& scene, doub
   flushes_.clear();
   path_ = path;
   part_ = path + ".part";
-  broken_ = false;
+  broken_ = copy_warned_ = false;
   errno = 0;
   file_ = H5Fcreate(part_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file_ < 0) failed("cannot create it");
@@ -133,9 +133,12 @@ void ResultsFile::publish(bool force) {
   if (!ec) fs::rename(tmp, path_, ec);
   if (ec) {
     // (No space for the copy: the run goes on; the .part has every row, results.h5 the last copy.)
+    const std::string why = ec.message();
     fs::remove(tmp, ec);
-    std::fprintf(stderr, "floe: warning: cannot copy %s to %s: %s\n", part_.c_str(), path_.c_str(),
-                 ec.message().c_str());
+    if (!copy_warned_)
+      std::fprintf(stderr, "floe: warning: cannot copy %s to %s (%s): results.h5 stays the last copy\n",
+                   part_.c_str(), path_.c_str(), why.c_str());
+    copy_warned_ = true;
   }
   double end = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
   publish_cost_ = end - now;

@@ -52,7 +52,7 @@ class ResultsFile {
   void publish(bool force);  // the flushed .part -> results.h5 (tmp + rename)
   [[noreturn]] void failed(const std::string& what);
   std::string path_, part_;
-  bool replaying_ = false, broken_ = false;
+  bool replaying_ = false, broken_ = false, copy_warned_ = false;
   double last_publish_ = -1e300, publish_cost_ = 0;
   long long file_ = -1;
   std::vector<long long> sets_;  // time, step, then one per column
