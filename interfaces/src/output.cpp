@@ -179,7 +179,9 @@ void copyOutputs(const std::string& path, int meshes, std::size_t steps) {
   }
   std::filesystem::rename(tmp, path, ec);
   if (ec) throw std::runtime_error("cannot resume field output: cannot rename " + tmp + ": " + ec.message());
-  std::fprintf(stderr, "warning: %s was left incomplete (a failed write, or the run stopped during an output); its %zu checkpointed outputs were copied to a new file\n",
+  std::fprintf(stderr,
+               "warning: %s was left incomplete (a failed write, or the run stopped during an output); its %zu "
+               "checkpointed outputs were copied to a new file\n",
                path.c_str(), steps);
 }
 
@@ -470,7 +472,8 @@ void FieldSeriesWriter::writeXdmf() const {
   }
   std::error_code ec;
   std::filesystem::rename(tmp, final_path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + tmp.string() + " to " + final_path.string() + ": " + ec.message());
+  if (ec)
+    throw std::runtime_error("cannot rename " + tmp.string() + " to " + final_path.string() + ": " + ec.message());
 }
 
 void FieldSeriesWriter::close() {

@@ -176,7 +176,8 @@ int runScene(const SceneFile& file, const Scene& scene, const RunOptions& option
       return c.run();
     } catch (const ModuleFailure& e) {
       c.teardown(e.what());
-      std::string why = opts.check_only || !opts.replay_module.empty() ? "" : whyNotRetried(scene, e, retries, last_step);
+      std::string why =
+          opts.check_only || !opts.replay_module.empty() ? "" : whyNotRetried(scene, e, retries, last_step);
       if (why != "ok") {
         std::fprintf(stderr, "\nfloe: error: %s%s\n", e.what(), why.empty() ? "" : ("; " + why).c_str());
         return 1;

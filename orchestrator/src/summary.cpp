@@ -21,7 +21,8 @@ void writeWhole(const std::filesystem::path& path, const std::string& text) {
     std::error_code ec;
     std::filesystem::remove(path, ec);
     throw RunError("cannot write " + path.string() + (e ? std::string(": ") + std::strerror(e) : std::string()) +
-                   (e == ENOSPC || e == EFBIG || e == EDQUOT ? " (the disk is full or a file-size limit was hit)" : ""));
+                   (e == ENOSPC || e == EFBIG || e == EDQUOT ? " (the disk is full or a file-size limit was hit)"
+                                                             : ""));
   }
 }
 

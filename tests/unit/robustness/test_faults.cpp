@@ -67,7 +67,8 @@ TEST_CASE("health.retries: modules killed twice and stopped once are survived, r
   const std::string log = dir + "/run.log";
   std::string cmd = "(";
   cmd += oscillators(run, steps + " --checkpoint-every 1000 --set health.retries=3");
-  Result r = sh(cmd + " > " + log + " 2>&1 & FP=$!; " + afterRestart(run, log, 0) + "pkill -KILL -P $FP -f 'name righ[t]'; " +
+  Result r = sh(cmd + " > " + log + " 2>&1 & FP=$!; " + afterRestart(run, log, 0) +
+                "pkill -KILL -P $FP -f 'name righ[t]'; " +
                 afterRestart(run, log, 1) + "pkill -KILL -P $FP -f 'name lef[t]'; " + afterRestart(run, log, 2) +
                 "pkill -STOP -P $FP -f 'name righ[t]'; wait $FP; echo rc=$?; cat " + log + ") 2>&1");
   INFO(r.output);
@@ -126,7 +127,8 @@ TEST_CASE("health.retries: retries used up, or a failure that repeats at the sam
   CHECK(det.output.find("retry 1 of 3 (health.retries): module 'right'") != std::string::npos);
   CHECK(det.output.find("restarting every module from " + dir + "/det/checkpoints/step_1000") != std::string::npos);
   CHECK(det.output.find("was killed by signal 6 (SIGABRT) at step 1234 (t = ") != std::string::npos);
-  CHECK(det.output.find("again at the same step as before the restore: a failure that repeats after a restore is not retried") != std::string::npos);
+  CHECK(det.output.find("again at the same step as before the restore: a failure that repeats after a restore is "
+                        "not retried") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(dir + "/det/summary.json"));
 
   // A hang (no answer within health.timeout_s) is retried the same way, and stops the same way.
@@ -177,7 +179,8 @@ TEST_CASE("SIGUSR1 to floe writes a checkpoint at the next step and the run goes
   CHECK(count(r.output, "floe: SIGUSR1: checkpoint of step ") == 1);
   REQUIRE(std::filesystem::exists(run + "/checkpoints/latest"));
   std::string latest = readFile(run + "/checkpoints/latest");
-  CHECK(r.output.find("written to " + run + "/checkpoints/" + latest.substr(0, latest.size() - 1)) != std::string::npos);
+  const std::string name = latest.substr(0, latest.size() - 1);
+  CHECK(r.output.find("written to " + run + "/checkpoints/" + name) != std::string::npos);
   CHECK(readFile(run + "/results.h5") == readFile(dir + "/ref/results.h5"));
   // The checkpoint is a complete one: the run restarted from it ends bitwise the same.
   Result again = sh(bin("floe") + " run --restart " + run + " --quiet");
