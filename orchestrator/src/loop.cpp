@@ -11,6 +11,7 @@
 #include <map>
 #include <sstream>
 
+#include "coupler.hpp"
 #include "messages.hpp"
 
 namespace floe::orch {
@@ -41,13 +42,18 @@ void TimeLoop::prepareOutput() {
   std::error_code ec;
   fs::create_directories(opts_.out_dir, ec);
   if (ec) throw RunError("cannot create the output directory " + opts_.out_dir + ": " + ec.message());
-  for (const char* f : {"summary.json", "results.h5", "traffic.h5"}) fs::remove(fs::path(opts_.out_dir) / f, ec);
+  for (const char* f : {"summary.json", "results.h5", "results.h5.part", "results.h5.tmp", "traffic.h5"})
+    fs::remove(fs::path(opts_.out_dir) / f, ec);
   if (!opts_.restart) {
     fs::remove_all(fs::path(opts_.out_dir) / "checkpoints", ec);
-    std::ofstream(fs::path(opts_.out_dir) / "scene.yaml") << file_.resolvedYaml();
+    writeWhole(fs::path(opts_.out_dir) / "scene.yaml.tmp", file_.resolvedYaml());
+    fs::rename(fs::path(opts_.out_dir) / "scene.yaml.tmp", fs::path(opts_.out_dir) / "scene.yaml", ec);
+    if (ec) throw RunError("cannot write " + (fs::path(opts_.out_dir) / "scene.yaml").string() + ": " + ec.message());
   }
   results_.create((fs::path(opts_.out_dir) / "results.h5").string(), scene_.name, pos_.dt);
-  if (opts_.checkpoint_every > 0 || opts_.restart) results_.keepHistory();
+  // The rows so far go into every checkpoint: kept for --checkpoint-every and for one asked
+  // for by SIGUSR1 at any step (8 bytes per value recorded).
+  results_.keepHistory();
   if (opts_.record) {
     traffic_.create((fs::path(opts_.out_dir) / "traffic.h5").string(), scene_.name, pos_.dt);
     for (auto& l : links_) {
@@ -326,8 +332,16 @@ void TimeLoop::run() {
     bool last = done == plan_.steps;
     if (done % scene_.output_interval == 0 || last || stop) record(done);
     if (scene_.field_interval > 0 && done % scene_.field_interval == 0 && !last && !stop) output(done, false);
-    if (opts_.checkpoint_every > 0 && done % opts_.checkpoint_every == 0 && !last && !stop)
+    // SIGUSR1 (a scheduler's warning, a person): a checkpoint after this step, as
+    // --checkpoint-every would write it; the run goes on.
+    bool asked = g_checkpoint_request.exchange(0) != 0;
+    bool periodic = opts_.checkpoint_every > 0 && done % opts_.checkpoint_every == 0;
+    if ((periodic || asked) && !last && !stop) {
       checkpoints_.write(done, output_index_, results_);
+      if (asked)
+        std::fprintf(stderr, "%sfloe: SIGUSR1: checkpoint of step %lld written to %s/checkpoints/step_%lld\n",
+                     isatty(2) && opts_.progress ? "\n" : "", done, opts_.out_dir.c_str(), done);
+    }
     progress_.show(done, plan_.steps, pos_.dt, false);
     if (stop) {
       stopped_by_ = "stop_when";

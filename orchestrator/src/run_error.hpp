@@ -3,8 +3,10 @@
 #pragma once
 
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace floe::orch {
 
@@ -13,6 +15,24 @@ class RunError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// A module process that ended, was stopped, hung or lost its connection (not one that reported
+// an error): the failures that health.retries retries.
+class ModuleFailure : public RunError {
+ public:
+  ModuleFailure(const std::string& what, std::string module, long long step)
+      : RunError(what), module_(std::move(module)), step_(step) {}
+  const std::string& module() const { return module_; }
+  long long step() const { return step_; }  // the step under way (-1 before the time loop)
+
+ private:
+  std::string module_;
+  long long step_;
+};
+
+// Writes `text` to `path` (a temporary name: the caller renames it when complete); a failed
+// write (disk full, file-size limit) removes it and is a RunError naming the file.
+void writeWhole(const std::filesystem::path& path, const std::string& text);
 
 inline std::string fmtTime(double t) {
   char b[32];
