@@ -1,4 +1,5 @@
 #include "floe/checkpoint.hpp"
+#include "floe/write_error.hpp"
 
 #include "floe/hdf5_quiet.hpp"
 
@@ -16,14 +17,8 @@ namespace floe {
 
 namespace {
 
-// Why a write failed, from errno: " (File too large; the disk is full or a file-size limit was
-// hit)", or "" when errno says nothing.
-std::string ioReason() {
-  int e = errno;
-  if (!e) return "";
-  return std::string(" (") + std::strerror(e) +
-         (e == ENOSPC || e == EFBIG || e == EDQUOT ? "; the disk is full or a file-size limit was hit" : "") + ")";
-}
+// Why a write failed, from errno (floe/write_error.hpp).
+std::string ioReason() { return writeErrorReason(errno); }
 
 void writeArray(hid_t file, const std::string& path, const std::string& name, const void* data, std::size_t n,
                 hid_t type) {

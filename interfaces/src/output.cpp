@@ -1,4 +1,5 @@
 #include "floe/output.hpp"
+#include "floe/write_error.hpp"
 
 #include "floe/cells.hpp"
 
@@ -40,11 +41,7 @@ int nodesPerCell(Topology t) {
 
 // A failed write, naming the file ("disk full?" where errno says so).
 [[noreturn]] void writeFailed(const std::string& file, const std::string& what) {
-  int e = errno;
-  throw std::runtime_error("cannot write " + file + ": " + what +
-                           (e ? std::string(" (") + std::strerror(e) + ")" : std::string()) +
-                           (e == ENOSPC || e == EFBIG || e == EDQUOT ? "; the disk is full or a file-size limit was hit"
-                                                                     : ""));
+  throw std::runtime_error("cannot write " + file + ": " + what + writeErrorReason(errno));
 }
 
 // DIR/<name>_fields.h5.writing exists while the file is open for writing: found by a restart, it
@@ -88,6 +85,18 @@ void write2d(hid_t file, const std::string& path, const T* data, std::size_t row
   H5Dclose(set);
   H5Sclose(space);
   if (st < 0) throw std::runtime_error("HDF5: cannot write dataset " + path);
+}
+
+// write2d of a field file's dataset; a failure names the file (writeFailed).
+template <class T>
+void write2dOrFail(hid_t file, const std::string& file_name, const std::string& path, std::span<const T> v,
+                   int columns, hid_t type) {
+  errno = 0;
+  try {
+    write2d(file, path, v.data(), v.size() / columns, columns, type);
+  } catch (const std::exception& e) {
+    writeFailed(file_name, e.what());
+  }
 }
 
 // A file whose superblock (version 0, as H5Fcreate writes it by default) stores an end of file
@@ -355,23 +364,15 @@ void FieldSeriesWriter::resume(const std::string& dir, const std::string& name, 
 
 std::string FieldSeriesWriter::writeDataset(const std::string& path, std::span<const double> v, int columns) {
   attach();
-  errno = 0;
-  try {
-    write2d(static_cast<hid_t>(file_), path, v.data(), v.size() / columns, columns, H5T_NATIVE_DOUBLE);
-  } catch (const std::exception& e) {
-    writeFailed((std::filesystem::path(dir_) / h5_name_).string(), e.what());
-  }
+  write2dOrFail(static_cast<hid_t>(file_), (std::filesystem::path(dir_) / h5_name_).string(), path, v, columns,
+                H5T_NATIVE_DOUBLE);
   return path;
 }
 
 std::string FieldSeriesWriter::writeDataset(const std::string& path, std::span<const std::int64_t> v, int columns) {
   attach();
-  errno = 0;
-  try {
-    write2d(static_cast<hid_t>(file_), path, v.data(), v.size() / columns, columns, H5T_NATIVE_INT64);
-  } catch (const std::exception& e) {
-    writeFailed((std::filesystem::path(dir_) / h5_name_).string(), e.what());
-  }
+  write2dOrFail(static_cast<hid_t>(file_), (std::filesystem::path(dir_) / h5_name_).string(), path, v, columns,
+                H5T_NATIVE_INT64);
   return path;
 }
 

@@ -1,4 +1,5 @@
 #include "results.hpp"
+#include "floe/write_error.hpp"
 
 #include <hdf5.h>
 
@@ -20,12 +21,8 @@ ResultsFile::~ResultsFile() {
 
 void ResultsFile::failed(const std::string& what) {
   broken_ = true;
-  int e = errno;
-  throw std::runtime_error("cannot write " + part_ + ": " + what +
-                           (e ? std::string(" (") + std::strerror(e) + ")" : std::string()) +
-                           (e == ENOSPC || e == EFBIG || e == EDQUOT ? "; the disk is full or a file-size limit was hit"
-                                                                     : "") +
-                           "; " + path_ + " holds the rows up to an earlier flush");
+  throw std::runtime_error("cannot write " + part_ + ": " + what + floe::writeErrorReason(errno) + "; " + path_ +
+                           " holds the rows up to an earlier flush");
 }
 
 void ResultsFile::create(const std::string& path, const std::string& scene, double dt) {

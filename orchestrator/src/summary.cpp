@@ -1,4 +1,5 @@
 #include "summary.hpp"
+#include "floe/write_error.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -17,12 +18,10 @@ void writeWhole(const std::filesystem::path& path, const std::string& text) {
   f << text;
   f.close();
   if (!f) {
-    int e = errno;
+    const std::string why = floe::writeErrorReason(errno);
     std::error_code ec;
     std::filesystem::remove(path, ec);
-    throw RunError("cannot write " + path.string() + (e ? std::string(": ") + std::strerror(e) : std::string()) +
-                   (e == ENOSPC || e == EFBIG || e == EDQUOT ? " (the disk is full or a file-size limit was hit)"
-                                                             : ""));
+    throw RunError("cannot write " + path.string() + why);
   }
 }
 

@@ -671,10 +671,6 @@ void Model::embeddedForce(double* values) const {
     for (int d = 0; d < 3; ++d) values[3 * p + d] = f_[d][embedded_sites_[p]] * volume_;
 }
 
-}  // namespace floe::pd
-
-namespace floe::pd {
-
 // Crushing at the contact (contact.hpp, `crushing_failure: contact`). The kernel takes the
 // checked path (forceKernel, `unbreakable`) only in rows flagged here: a row holding an
 // unbreakable site, or a site whose bond k reaches one (g - off_k).
