@@ -4,6 +4,10 @@
 // lock, for the next one), and the XDMF is replaced after it: between outputs both are
 // complete, so ParaView or h5py open a running run, and a run that dies leaves a readable
 // file up to its last output.
+// An output's datasets are kept until endStep() (or setMesh() of a fixed mesh) and then
+// written at once, into disk space reserved for them first (posix_fallocate of their bytes
+// plus a margin for HDF5's metadata): a full disk or a file-size limit then fails the
+// reservation, before the file is touched, and the file stays as its last output left it.
 #pragma once
 
 #include <cstdint>
@@ -59,8 +63,13 @@ class FieldSeriesWriter {
   struct Step { double time; std::string points; std::string cells; std::size_t n_points;
                 std::size_t n_cells; std::vector<Attribute> attributes; };
 
+  // A dataset of the output under way, kept until writePending().
+  struct Pending { std::string path; std::vector<double> real; std::vector<std::int64_t> integer; int columns; };
   std::string writeDataset(const std::string& path, std::span<const double> values, int columns);
   std::string writeDataset(const std::string& path, std::span<const std::int64_t> values, int columns);
+  // Reserves the disk space of the kept datasets, writes them and closes the file.
+  void writePending();
+  void reserve(std::uint64_t bytes);
   void writeXdmf() const;
   // The HDF5 file of an open series: reopened for writing (attach) and closed after each
   // output step (detach).
@@ -75,6 +84,8 @@ class FieldSeriesWriter {
   std::size_t n_points_ = 0, n_cells_ = 0;
   int mesh_version_ = 0;
   std::vector<Step> steps_;
+  std::vector<Pending> pending_;
+  bool in_step_ = false;  // between beginStep() and endStep()
   std::string restored_;  // snapshot kept by restore() until the next open()
 };
 

@@ -3,7 +3,9 @@
 
 #include "floe/cells.hpp"
 
+#include <fcntl.h>
 #include <hdf5.h>
+#include <sys/stat.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -223,8 +225,11 @@ FieldSeriesWriter::Opened FieldSeriesWriter::open(const std::string& dir, const 
   if (file_ < 0) writeFailed(path, "cannot create it");
   open_ = true;
   steps_.clear();
+  pending_.clear();
+  in_step_ = false;
   mesh_version_ = 0;
   n_points_ = n_cells_ = 0;
+  detach();  // an empty, closed file until the first write
   return Opened::Fresh;
 }
 
@@ -363,17 +368,61 @@ void FieldSeriesWriter::resume(const std::string& dir, const std::string& name, 
 }
 
 std::string FieldSeriesWriter::writeDataset(const std::string& path, std::span<const double> v, int columns) {
-  attach();
-  write2dOrFail(static_cast<hid_t>(file_), (std::filesystem::path(dir_) / h5_name_).string(), path, v, columns,
-                H5T_NATIVE_DOUBLE);
+  pending_.push_back(Pending{path, std::vector<double>(v.begin(), v.end()), {}, columns});
   return path;
 }
 
 std::string FieldSeriesWriter::writeDataset(const std::string& path, std::span<const std::int64_t> v, int columns) {
-  attach();
-  write2dOrFail(static_cast<hid_t>(file_), (std::filesystem::path(dir_) / h5_name_).string(), path, v, columns,
-                H5T_NATIVE_INT64);
+  pending_.push_back(Pending{path, {}, std::vector<std::int64_t>(v.begin(), v.end()), columns});
   return path;
+}
+
+void FieldSeriesWriter::reserve(std::uint64_t bytes) {
+  const std::string path = (std::filesystem::path(dir_) / h5_name_).string();
+  int* fd = nullptr;
+  if (H5Fget_vfd_handle(static_cast<hid_t>(file_), H5P_DEFAULT, reinterpret_cast<void**>(&fd)) < 0 || !fd)
+    return;  // (not the POSIX driver: written without a reservation)
+  struct stat st {};
+  if (fstat(*fd, &st) != 0) return;
+  const int err = posix_fallocate(*fd, st.st_size, static_cast<off_t>(bytes));
+  if (err == 0) return;
+  // Nothing of this output was written: the file is closed as it was (HDF5 cuts the part of the
+  // reservation that was made on closing it) and stays consistent.
+  H5Fclose(static_cast<hid_t>(file_));
+  file_ = -1;
+  std::error_code ec;
+  std::filesystem::remove(writingMarker(path), ec);
+  errno = err;
+  char what[160];
+  if (in_step_ || !steps_.empty())
+    std::snprintf(what, sizeof what, "cannot reserve %llu bytes for output %zu (t = %g s); the file is left as its "
+                  "last output left it", static_cast<unsigned long long>(bytes), steps_.size() - 1, steps_.back().time);
+  else
+    std::snprintf(what, sizeof what, "cannot reserve %llu bytes for the mesh", static_cast<unsigned long long>(bytes));
+  writeFailed(path, what);
+}
+
+void FieldSeriesWriter::writePending() {
+  if (pending_.empty()) return;
+  // The data, plus HDF5's metadata: 4 KiB per dataset (its object header and, for a new group,
+  // the group's header, B-tree node and heap, in HDF5's 2 KiB blocks), twice the root group's
+  // name heap (HDF5 moves it to a block twice as large when it fills; ~32 bytes a name) and
+  // 64 KiB for B-tree splits and the rest.
+  std::uint64_t bytes = 65536 + 64 * (steps_.size() + static_cast<std::uint64_t>(mesh_version_));
+  for (const Pending& p : pending_) bytes += 8 * (p.real.size() + p.integer.size()) + 4096;
+  attach();
+  reserve(bytes);
+  const std::string file_name = (std::filesystem::path(dir_) / h5_name_).string();
+  for (const Pending& p : pending_) {
+    if (p.integer.empty() && !p.real.empty())
+      write2dOrFail(static_cast<hid_t>(file_), file_name, p.path, std::span<const double>(p.real), p.columns,
+                    H5T_NATIVE_DOUBLE);
+    else
+      write2dOrFail(static_cast<hid_t>(file_), file_name, p.path, std::span<const std::int64_t>(p.integer), p.columns,
+                    H5T_NATIVE_INT64);
+  }
+  pending_.clear();
+  detach();
 }
 
 void FieldSeriesWriter::setMesh(std::span<const double> points, Topology topology,
@@ -393,17 +442,19 @@ void FieldSeriesWriter::setMesh(std::span<const double> points, Topology topolog
     n_cells_ = cells.size() / k;
     mesh_cells_ = writeDataset(base + "/cells", cells, k);
   }
-  if (!steps_.empty() && steps_.back().points.empty()) {
+  if (in_step_ && steps_.back().points.empty()) {
     steps_.back().points = mesh_points_;
     steps_.back().cells = mesh_cells_;
     steps_.back().n_points = n_points_;
     steps_.back().n_cells = n_cells_;
   }
+  if (!in_step_) writePending();  // a fixed mesh: written now
 }
 
 void FieldSeriesWriter::beginStep(double time) {
   if (!open_) throw std::runtime_error("FieldSeriesWriter: beginStep before open");
   steps_.push_back(Step{time, mesh_points_, mesh_cells_, n_points_, n_cells_, {}});
+  in_step_ = true;
 }
 
 void FieldSeriesWriter::pointField(const std::string& name, std::span<const double> values, int components) {
@@ -424,7 +475,8 @@ void FieldSeriesWriter::cellField(const std::string& name, std::span<const doubl
 void FieldSeriesWriter::endStep() {
   // Closed until the next output (readers open it meanwhile); the XDMF names this step only
   // once its data are in the closed file.
-  detach();
+  in_step_ = false;
+  writePending();
   writeXdmf();
 }
 
@@ -484,6 +536,8 @@ void FieldSeriesWriter::close() {
   }
   file_ = -1;
   open_ = false;
+  pending_.clear();
+  in_step_ = false;
 }
 
 }  // namespace floe

@@ -1,6 +1,11 @@
 #include "loop.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <algorithm>
 #include <cmath>
@@ -37,11 +42,40 @@ void Progress::show(long long done, long long steps, double dt, bool final_line)
 }
 
 // ---------------------------------------------------------------- output files
+namespace {
+
+// One run writes into an output directory at a time: floe holds an exclusive lock (flock) on
+// the directory itself from here to its exit (kept across health.retries' attempts; closed on
+// exec, so the modules do not hold it). The modules write their field files without HDF5's
+// file lock, so that readers can open them between outputs: this lock is what keeps a second
+// `floe run --out DIR` or `floe run --restart DIR` from writing into the same files.
+void lockOutputDirectory(const std::string& dir) {
+  static int held_fd = -1;
+  static std::string held_dir;
+  if (held_fd >= 0 && held_dir == dir) return;
+  int fd = open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) throw RunError("cannot open the output directory " + dir + ": " + std::strerror(errno));
+  if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    close(fd);
+    if (err == EWOULDBLOCK)
+      throw RunError("the output directory " + dir + " is in use by another floe run (which holds a lock on it " +
+                     "until it ends): wait for that run, stop it, or choose another --out");
+    throw RunError("cannot lock the output directory " + dir + ": " + std::strerror(err));
+  }
+  if (held_fd >= 0) close(held_fd);
+  held_fd = fd;
+  held_dir = dir;
+}
+
+}  // namespace
+
 void TimeLoop::prepareOutput() {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(opts_.out_dir, ec);
   if (ec) throw RunError("cannot create the output directory " + opts_.out_dir + ": " + ec.message());
+  lockOutputDirectory(opts_.out_dir);
   for (const char* f : {"summary.json", "results.h5", "results.h5.part", "results.h5.tmp", "traffic.h5"})
     fs::remove(fs::path(opts_.out_dir) / f, ec);
   if (!opts_.restart) {

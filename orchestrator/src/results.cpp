@@ -108,7 +108,18 @@ void ResultsFile::append(std::uint64_t step, double time, const std::vector<doub
     history_.push_back(s);
     history_.insert(history_.end(), values.begin(), values.end());
   }
-  if (rows_ % kFlushRows == 0) flush();
+  if (rows_ % kFlushRows == 0) {
+    flush();
+  } else if (!replaying_ && publishDue(wallSeconds())) {
+    // For readers only (not recorded: the bytes do not depend on it).
+    errno = 0;
+    if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) failed("HDF5 cannot flush it");
+    publish(false);
+  }
+}
+
+double ResultsFile::wallSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 void ResultsFile::flush() {
@@ -121,9 +132,8 @@ void ResultsFile::flush() {
 
 void ResultsFile::publish(bool force) {
   namespace fs = std::filesystem;
-  using Clock = std::chrono::steady_clock;
-  double now = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
-  if (!force && now - last_publish_ < std::max(1.0, 20 * publish_cost_)) return;
+  const double now = wallSeconds();
+  if (!force && !publishDue(now)) return;
   fs::path tmp = path_ + ".tmp";
   std::error_code ec;
   fs::copy_file(part_, tmp, fs::copy_options::overwrite_existing, ec);
@@ -137,7 +147,7 @@ void ResultsFile::publish(bool force) {
                    part_.c_str(), path_.c_str(), why.c_str());
     copy_warned_ = true;
   }
-  double end = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+  const double end = wallSeconds();
   publish_cost_ = end - now;
   last_publish_ = end;
 }

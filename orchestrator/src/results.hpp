@@ -1,17 +1,20 @@
-// DIR/results.h5: time histories of every per-step scalar, appended as the run goes and
-// flushed every kFlushRows rows and at every field output. Layout: /time, /step,
-// /<instance>/<scalar> (1-D, extendible).
+// DIR/results.h5: time histories of every per-step scalar, appended as the run goes. Layout:
+// /time, /step, /<instance>/<scalar> (1-D, extendible, chunks of 1024 rows).
 // Readable while the run goes: the file is written as DIR/results.h5.part (held open, locked by
 // HDF5); after a flush the flushed file is copied to results.h5.tmp and renamed to results.h5,
 // so results.h5 is always a complete, closed HDF5 file of the rows up to a flush that any
 // reader opens (no lock, no SWMR flag, no environment variable), and a run that dies leaves
-// it so. At the end the closed .part becomes results.h5. Copies are at most one a second and
-// take at most 1/20 of the wall time (the last flushes may not be copied before the end).
-// The file's bytes depend only on the sequence of appends and flushes (no timestamps, no
-// wall-clock flushes): a restarted run that replays the rows and flushes of its checkpoint
-// writes a file bitwise identical to that of an uninterrupted run.
+// it so. At the end the closed .part becomes results.h5.
+// Flushes: every kFlushRows rows and at every field output (recorded for checkpoints), and for
+// readers once the last copy is older than max(1 s, 20 x the time a copy takes): the first row
+// is in results.h5 at once, and copies take at most 1/20 of the wall time.
+// The file's bytes depend only on the sequence of appends (no timestamps), not on when it was
+// flushed (HDF5 1.10 writes every chunk and header at the address it was first given:
+// tests/unit/orchestrator/test_results.cpp): a restarted run that replays the rows of its
+// checkpoint writes a file bitwise identical to that of an uninterrupted run.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <span>
@@ -31,7 +34,7 @@ class ResultsFile {
   // Declares the columns (instance/scalar); call once before the first append.
   void columns(const std::vector<std::string>& names);
   void append(std::uint64_t step, double time, const std::vector<double>& values);
-  void flush();
+  void flush();  // a recorded flush (kept in flushes(), for checkpoints)
   // Closes the file and makes it DIR/results.h5. After a failed write the last copy stays
   // results.h5 and the .part is removed.
   void close();
@@ -50,6 +53,8 @@ class ResultsFile {
   long long create1d(const std::string& path);
   void extend(long long set, const double* v);
   void publish(bool force);  // the flushed .part -> results.h5 (tmp + rename)
+  static double wallSeconds();
+  bool publishDue(double now) const { return now - last_publish_ >= std::max(1.0, 20 * publish_cost_); }
   [[noreturn]] void failed(const std::string& what);
   std::string path_, part_;
   bool replaying_ = false, broken_ = false, copy_warned_ = false;

@@ -4,6 +4,7 @@ floe_add_test(test_params SOURCES test_params.cpp LIBS floe_interfaces)
 floe_add_test(test_checkpoint_entries SOURCES test_checkpoint_entries.cpp LIBS floe_interfaces floe_test_support)
 floe_add_test(test_mapping SOURCES test_mapping.cpp LIBS floe_orchestrator_core)
 floe_add_test(test_messages SOURCES test_messages.cpp LIBS floe_orchestrator_core)
+floe_add_test(test_results SOURCES test_results.cpp LIBS floe_orchestrator_core floe_test_support)
 # The scene tests start processes: RUNS builds the executables first.
 floe_add_test(test_scene SOURCES test_scene.cpp LIBS floe_orchestrator_core floe_test_support
               RUNS floe floe-oscillator TIMEOUT 300)

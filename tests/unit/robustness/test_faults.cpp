@@ -6,7 +6,8 @@
 //  - SIGUSR1 to floe writes a checkpoint and the run goes on;
 //  - results.h5 and the field files are read (C++ HDF5, h5py) while floe writes them;
 //    plot_ice_load.py --watch;
-//  - a file-size limit (ulimit -f) stops the run naming the file, and --restart recovers bitwise.
+//  - a file-size limit (ulimit -f) stops the run naming the file, and --restart recovers bitwise;
+//  - a second run into the output directory of a running one is refused.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -259,6 +260,29 @@ TEST_CASE("results.h5 is read while floe writes it, and plot_ice_load.py --watch
   CHECK(readDataset(out + "/results.h5", "/time").size() == 1201);  // every row (interval 10, and step 0)
 }
 
+TEST_CASE("a second run into the directory of a running one is refused and leaves it intact", "[faults]") {
+  std::string dir = tempDir("lock");
+  const std::string steps = "--set time.steps=12000 --set output.fields=500 --checkpoint-every 3000";
+  REQUIRE(sh(oscillators(dir + "/ref", steps)).status == 0);
+  const std::string run = dir + "/run";
+  sh("((" + oscillators(run, steps) + " > " + dir + "/floe.log 2>&1; echo $? > " + dir +
+     "/floe.rc) > /dev/null 2>&1 &)");
+  REQUIRE(waitFor(run + "/checkpoints/latest", 120));  // writing its files
+  const std::string refused = "floe: error: the output directory " + run + " is in use by another floe run";
+  for (const std::string& second : {oscillators(run, steps), bin("floe") + " run --restart " + run + " --quiet"}) {
+    Result r = sh(second);
+    INFO(second << "\n" << r.output);
+    CHECK(r.status == 1);
+    CHECK(r.output.find(refused) != std::string::npos);
+  }
+  REQUIRE(waitFor(dir + "/floe.rc", 240));
+  INFO(readFile(dir + "/floe.log"));
+  CHECK(readFile(dir + "/floe.rc") == "0\n");
+  requireSameOutputs(run, dir + "/ref");
+  // Once it has ended, the directory is free again.
+  CHECK(sh(bin("floe") + " run --restart " + run + " --quiet").status == 0);
+}
+
 namespace {
 
 // Every file under `dir` whose name ends with `suffix`.
@@ -303,26 +327,44 @@ TEST_CASE("a file-size limit stops the run naming the file; the last checkpoint 
     REQUIRE(again.status == 0);
     requireSameOutputs(run, dir + "/ref");
   }
-  SECTION("a module's field file reaches the limit") {
+  SECTION("a module's field file reaches the limit, at any size") {
     const std::string steps = "--set time.steps=8000 --set output.fields=10 --set output.interval=100";
     REQUIRE(sh(oscillators(dir + "/ref", steps)).status == 0);
-    const std::string run = dir + "/run";
-    Result r = sh("(ulimit -f 700; " + oscillators(run, steps + " --checkpoint-every 1000") + ")");
-    INFO(r.output);
-    CHECK(r.status == 1);
-    CHECK(r.output.find("failed at step") != std::string::npos);
-    CHECK(r.output.find(": cannot write " + run + "/") != std::string::npos);
-    CHECK(r.output.find("_fields.h5: HDF5 cannot") != std::string::npos);
-    CHECK(r.output.find("the disk is full or a file-size limit was hit") != std::string::npos);
-    CHECK(r.output.find("HDF5-DIAG") == std::string::npos);
-    CHECK_FALSE(std::filesystem::exists(run + "/summary.json"));
-    CHECK(readFile(run + "/left.xdmf").find("</Xdmf>") != std::string::npos);  // the XDMF is whole
-    // The damaged field file is repaired from the checkpoint by the restart.
+    // Limits (dash's 512-byte blocks) that stop the run after its first checkpoint, in outputs
+    // 150 to 576 of the 801: each output's space is reserved before it is written, so the
+    // file is never damaged and the restart needs no repair.
+    for (int limit : {1000, 2200, 3000}) {
+      const std::string run = dir + "/run_" + std::to_string(limit);
+      INFO("ulimit -f " << limit);
+      Result r = sh("(ulimit -f " + std::to_string(limit) + "; " + oscillators(run, steps + " --checkpoint-every 1000") +
+                    ")");
+      INFO(r.output);
+      CHECK(r.status == 1);
+      CHECK(r.output.find("failed at step") != std::string::npos);
+      CHECK(r.output.find(": cannot write " + run + "/") != std::string::npos);
+      CHECK(r.output.find("_fields.h5: cannot reserve ") != std::string::npos);
+      CHECK(r.output.find("the file is left as its last output left it (File too large); the disk is full or a "
+                          "file-size limit was hit") != std::string::npos);
+      CHECK(r.output.find("HDF5-DIAG") == std::string::npos);
+      CHECK_FALSE(std::filesystem::exists(run + "/summary.json"));
+      CHECK(readFile(run + "/left.xdmf").find("</Xdmf>") != std::string::npos);  // the XDMF is whole
+      CHECK(filesEnding(run, ".writing").empty());                                   // no output half-written
+      Result again = sh(bin("floe") + " run --restart " + run + " --quiet");
+      INFO(again.output);
+      REQUIRE(again.status == 0);
+      CHECK(again.output.find("was left incomplete") == std::string::npos);
+      requireSameOutputs(run, dir + "/ref");
+    }
+    // A field file that a stop during an output left marked (.writing) is repaired from the
+    // checkpoint: its checkpointed outputs are copied into a new file.
+    const std::string run = dir + "/run_marked";
+    REQUIRE(sh("(ulimit -f 1700; " + oscillators(run, steps + " --checkpoint-every 1000") + ")").status == 1);
+    writeFile(run + "/left_fields.h5.writing", "");
     Result again = sh(bin("floe") + " run --restart " + run + " --quiet");
     INFO(again.output);
     REQUIRE(again.status == 0);
-    CHECK(again.output.find("was left incomplete (a failed write, or the run stopped during an output); its ") !=
-          std::string::npos);
+    CHECK(again.output.find(run + "/left_fields.h5 was left incomplete (a failed write, or the run stopped during an "
+                            "output); its ") != std::string::npos);
     requireSameOutputs(run, dir + "/ref");
   }
 }
