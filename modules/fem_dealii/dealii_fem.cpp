@@ -14,13 +14,13 @@
 namespace floe::fem_dealii {
 
 DealiiFem::DealiiFem() {
-  model_.element_names = {"hex8", "Q1", "Q2"};
+  model_.element_names = {"hex8", "Q1", "Q2", "quad4"};  // quad4: 2D plane stress, degree 1
   model_.solver_names = {"default", "static", "newmark", "central"};
 }
 
 floe::Description DealiiFem::describe() const {
   return floe::fem::femDescription(
-      "fem_dealii", "reference FEM on deal.II 9.4: FE_Q degree 1 or 2, GridGenerator mesh, UMFPACK static / Newmark / central");
+      "fem_dealii", "reference FEM on deal.II 9.4: FE_Q degree 1 or 2 (hexahedra; quad4: plane-stress quadrilaterals, degree 1), GridGenerator mesh, UMFPACK static / Newmark / central");
 }
 
 void DealiiFem::configure(const floe::Params& params) {
@@ -91,7 +91,8 @@ void DealiiFem::buildInterface() {
   interface_dof_.clear();
   const auto& nodes = model_.interface_nodes;
   if (degree_ == 1) {
-    interface_.cell_type = cells::name(cells::CellType::Hex8);
+    interface_.cell_type =
+        cells::name(model_.type == floe::fem::ElementType::Hex8 ? cells::CellType::Hex8 : cells::CellType::Quad4);
     for (std::int64_t nd : nodes)
       for (int c = 0; c < 3; ++c) {
         interface_.points.push_back(model_.mesh.x[3 * nd + c]);
@@ -363,7 +364,9 @@ void DealiiFem::scalars(floe::Scalars& out) const {
 
 void DealiiFem::writeOutput(const floe::OutputRequest& request) {
   if (!writer_.isOpen() && writer_.open(request.dir, request.name) == floe::FieldSeriesWriter::Opened::Fresh)
-    writer_.setMesh(model_.mesh.x, floe::Topology::Hexahedron, model_.mesh.conn);
+    writer_.setMesh(model_.mesh.x,
+                    model_.type == floe::fem::ElementType::Hex8 ? floe::Topology::Hexahedron : floe::Topology::Quadrilateral,
+                    model_.mesh.conn);
   const std::size_t nn = model_.mesh.nodeCount();
   std::vector<double> d(nn * 3), v(nn * 3);
   for (std::size_t nd = 0; nd < nn; ++nd)

@@ -30,18 +30,16 @@ namespace floe::fem_dealii {
 using dealii::Point;
 using dealii::types::global_dof_index;
 
+// What the solves need after the build; the triangulation, finite element and dof handler live
+// only in build<dim>() (3D hexahedra, or 2D quadrilaterals in plane stress).
 struct DealiiSolver::Impl {
-  explicit Impl(int degree) : fe(dealii::FE_Q<3>(static_cast<unsigned>(degree)), 3), mapping(1) {}
-  dealii::Triangulation<3> tria;
-  dealii::FESystem<3> fe;
-  dealii::MappingQ<3> mapping;
-  dealii::DoFHandler<3> dofs;
+  std::size_t n_dofs = 0;
   dealii::SparsityPattern pattern;
   dealii::SparseMatrix<double> K, M, A, Mc;  // A: system, Mc: mass; both with constrained rows replaced
   dealii::SparseDirectUMFPACK solver, mass_solver;
   std::vector<double> diag;                  // A's kept diagonal of the constrained rows
   bool mass_factored = false;
-  std::vector<Point<3>> support;             // support point per dof
+  std::vector<std::array<double, 3>> support;  // support point per dof (z of the plane in 2D)
   struct Load { dealii::Vector<double> f; double until; };
   std::vector<Load> loads;
   dealii::Vector<double> probe_weight;       // integral of phi_i,c dA / A over the probe face
@@ -73,26 +71,34 @@ struct DealiiSolver::Impl {
 
 namespace {
 
-// The faces of a cell that lie on a selection's face plane with their centre in its box: the
-// same rule as floe::fem::faceNodeAreas (every vertex on the plane, centroid in the box).
-template <class Cell>
-bool faceSelected(const floe::fem::Mesh& mesh, const floe::fem::Selection& sel, const Cell& cell, unsigned f) {
+// A point of a dim-dimensional mesh as floe's 3 coordinates (z0: the plane of a 2D mesh).
+template <int dim>
+std::array<double, 3> coords(const Point<dim>& p, double z0) {
+  std::array<double, 3> x{0, 0, z0};
+  for (int a = 0; a < dim; ++a) x[a] = p[a];
+  return x;
+}
+
+// The faces of a cell (edges in 2D) that lie on a selection's face plane with their centre in
+// its box: the same rule as floe::fem::faceNodeAreas (every vertex on the plane, centroid in
+// the box).
+template <int dim, class Cell>
+bool faceSelected(const floe::fem::Mesh& mesh, const floe::fem::Selection& sel, const Cell& cell, unsigned f,
+                  double z0) {
   if (sel.face_axis < 0 || !cell->face(f)->at_boundary()) return false;
   double c[3] = {0, 0, 0};
   const unsigned nv = cell->face(f)->n_vertices();
   for (unsigned v = 0; v < nv; ++v) {
-    const Point<3>& p = cell->face(f)->vertex(v);
-    const double x[3] = {p[0], p[1], p[2]};
-    if (!floe::fem::onSelectionFace(mesh, sel, x)) return false;
+    const std::array<double, 3> x = coords<dim>(cell->face(f)->vertex(v), z0);
+    if (!floe::fem::onSelectionFace(mesh, sel, x.data())) return false;
     for (int a = 0; a < 3; ++a) c[a] += x[a] / nv;
   }
   return floe::fem::inSelectionBox(mesh, sel, c);
 }
 
-bool pointSelected(const floe::fem::Mesh& mesh, const floe::fem::Selection& sel, const Point<3>& p) {
+bool pointSelected(const floe::fem::Mesh& mesh, const floe::fem::Selection& sel, const std::array<double, 3>& x) {
   if (sel.empty()) return false;
-  const double x[3] = {p[0], p[1], p[2]};
-  return floe::fem::onSelectionFace(mesh, sel, x) && floe::fem::inSelectionBox(mesh, sel, x);
+  return floe::fem::onSelectionFace(mesh, sel, x.data()) && floe::fem::inSelectionBox(mesh, sel, x.data());
 }
 
 // Replaces the constrained rows of S by their diagonal (zero elsewhere), returns the diagonals.
@@ -135,23 +141,37 @@ double largestEigenvalue(const dealii::FullMatrix<double>& K, const dealii::Full
 
 }  // namespace
 
-DealiiSolver::DealiiSolver(const floe::fem::Model& model, int degree) : impl_(std::make_unique<Impl>(degree)) {
+DealiiSolver::DealiiSolver(const floe::fem::Model& model, int degree) : impl_(std::make_unique<Impl>()) {
+  if (model.type == floe::fem::ElementType::Hex8) build<3>(model, degree);
+  else build<2>(model, degree);
+}
+
+// 3D: FESystem(FE_Q(degree), 3). 2D (element: quad4): the plate in plane stress, thickness t,
+// in the plane z = z0 of floe's mesh: FESystem(FE_Q(degree), 3) on quadrilaterals, whose third
+// component (z) is constrained to zero everywhere, so that every dof vector has floe's three
+// components per point as in 3D (floe-fem's 2D fields and coupling values carry z = 0 too).
+template <int dim>
+void DealiiSolver::build(const floe::fem::Model& model, int degree) {
   using namespace dealii;
   const floe::fem::Mesh& mesh = model.mesh;
-  if (model.type != floe::fem::ElementType::Hex8)
-    throw std::runtime_error("fem_dealii: builds 3D hexahedra only (element: hex8, Q1 or Q2), not quad4");
   Impl& d = *impl_;
+  Triangulation<dim> tria;
+  const FESystem<dim> fe(FE_Q<dim>(static_cast<unsigned>(degree)), 3);
+  const MappingQ<dim> mapping(1);
+  DoFHandler<dim> dofs;
+  const double z0 = dim == 2 && !model.boxes.empty() ? model.boxes[0].origin[2] : 0.0;
+  const double t = dim == 2 ? model.thickness : 1.0;  // thickness [m]; the integrals per unit t in 2D
 
   // The mesh: one subdivided box per scene box, joined where vertices coincide (deal.II's own
   // merge, with floe's node tolerance: a conforming join, as floe-fem's).
   const double tol = mesh.tolerance();
   {
-    std::vector<Triangulation<3>> parts(model.boxes.size());
+    std::vector<Triangulation<dim>> parts(model.boxes.size());
     for (std::size_t i = 0; i < model.boxes.size(); ++i) {
       const auto& bx = model.boxes[i];
-      std::vector<unsigned> rep(3);
-      Point<3> p0, p1;
-      for (int a = 0; a < 3; ++a) {
+      std::vector<unsigned> rep(dim);
+      Point<dim> p0, p1;
+      for (int a = 0; a < dim; ++a) {
         rep[a] = static_cast<unsigned>(bx.divisions[a]);
         p0[a] = bx.origin[a];
         p1[a] = bx.origin[a] + bx.size[a];
@@ -159,24 +179,31 @@ DealiiSolver::DealiiSolver(const floe::fem::Model& model, int degree) : impl_(st
       GridGenerator::subdivided_hyper_rectangle(parts[i], rep, p0, p1);
     }
     if (parts.size() == 1) {
-      d.tria.copy_triangulation(parts[0]);
+      tria.copy_triangulation(parts[0]);
     } else {
-      std::vector<const Triangulation<3>*> ptrs;
-      for (const auto& t : parts) ptrs.push_back(&t);
-      GridGenerator::merge_triangulations(ptrs, d.tria, tol);
+      std::vector<const Triangulation<dim>*> ptrs;
+      for (const auto& part : parts) ptrs.push_back(&part);
+      GridGenerator::merge_triangulations(ptrs, tria, tol);
     }
   }
-  d.dofs.reinit(d.tria);
-  d.dofs.distribute_dofs(d.fe);
-  const std::size_t n = d.dofs.n_dofs();
-  d.support.resize(n);
-  DoFTools::map_dofs_to_support_points(d.mapping, d.dofs, d.support);
+  dofs.reinit(tria);
+  dofs.distribute_dofs(fe);
+  const std::size_t n = dofs.n_dofs();
+  d.n_dofs = n;
+  {
+    std::vector<Point<dim>> support(n);
+    DoFTools::map_dofs_to_support_points(mapping, dofs, support);
+    d.support.resize(n);
+    for (std::size_t i = 0; i < n; ++i) d.support[i] = coords<dim>(support[i], z0);
+  }
   component_.assign(n, 0);
-  const unsigned dpc = d.fe.n_dofs_per_cell();
+  const unsigned dpc = fe.n_dofs_per_cell();
+  std::vector<int> comp(dpc);
+  for (unsigned i = 0; i < dpc; ++i) comp[i] = static_cast<int>(fe.system_to_component_index(i).first);
   std::vector<global_dof_index> ld(dpc);
-  for (const auto& cell : d.dofs.active_cell_iterators()) {
+  for (const auto& cell : dofs.active_cell_iterators()) {
     cell->get_dof_indices(ld);
-    for (unsigned i = 0; i < dpc; ++i) component_[ld[i]] = static_cast<int>(d.fe.system_to_component_index(i).first);
+    for (unsigned i = 0; i < dpc; ++i) component_[ld[i]] = comp[i];
   }
 
   // floe's vertex mesh -> deal.II dofs, by position (the vertices of both meshes are
@@ -184,7 +211,7 @@ DealiiSolver::DealiiSolver(const floe::fem::Model& model, int degree) : impl_(st
   {
     d.tol = tol;
     for (std::size_t i = 0; i < n; ++i) {
-      const double x[3] = {d.support[i][0], d.support[i][1], d.support[i][2]};
+      const double* x = d.support[i].data();
       auto& slot = d.at.try_emplace(d.key(x), std::array<long long, 3>{-1, -1, -1}).first->second;
       slot[component_[i]] = static_cast<long long>(i);
     }
@@ -211,50 +238,57 @@ DealiiSolver::DealiiSolver(const floe::fem::Model& model, int degree) : impl_(st
         constrained_[i] = 1;
         prescribed_velocity_[i] = f.vel[component_[i]];
       }
+  if (dim == 2)
+    for (std::size_t i = 0; i < n; ++i)
+      if (component_[i] == 2) constrained_[i] = 1;  // the plane's z: zero
 
   DynamicSparsityPattern dsp(n);
-  DoFTools::make_sparsity_pattern(d.dofs, dsp);
+  DoFTools::make_sparsity_pattern(dofs, dsp);
   d.pattern.copy_from(dsp);
   d.K.reinit(d.pattern);
   d.M.reinit(d.pattern);
 
   // Linear elasticity: K_ij = integral of lambda div(phi_i) div(phi_j) + 2 mu eps(phi_i) : eps(phi_j),
-  // M_ij = integral of rho phi_i . phi_j; Gauss rule of degree + 1 points per direction.
+  // M_ij = integral of rho phi_i . phi_j (the z component's mass too in 2D, for the eigenvalue
+  // bound; its rows are constrained); Gauss rule of degree + 1 points per direction. Plane
+  // stress (2D): lambda* = 2 lambda mu / (lambda + 2 mu) = E nu / (1 - nu^2), every integral
+  // times the thickness t.
   const double E = model.material.E, nu = model.material.nu, rho = model.material.rho;
-  const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
-  const QGauss<3> quad(static_cast<unsigned>(degree + 1));
-  const QGauss<2> face_quad(static_cast<unsigned>(degree + 1));
-  FEValues<3> fv(d.mapping, d.fe, quad, update_values | update_gradients | update_JxW_values);
-  FEFaceValues<3> ffv(d.mapping, d.fe, face_quad, update_values | update_JxW_values);
-  const FEValuesExtractors::Vector disp(0);
+  const double lambda3 = E * nu / ((1 + nu) * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
+  const double lambda = dim == 3 ? lambda3 : 2 * lambda3 * mu / (lambda3 + 2 * mu);
+  const QGauss<dim> quad(static_cast<unsigned>(degree + 1));
+  const QGauss<dim - 1> face_quad(static_cast<unsigned>(degree + 1));
+  FEValues<dim> fv(mapping, fe, quad, update_values | update_gradients | update_JxW_values);
+  FEFaceValues<dim> ffv(mapping, fe, face_quad, update_values | update_JxW_values);
+  const FEValuesExtractors::Vector disp(0);  // the dim in-plane components
   FullMatrix<double> Ke(dpc, dpc), Me(dpc, dpc);
   Vector<double> ge(dpc);
   Vector<double> gravity_load(n);
   const bool has_gravity = model.gravity[0] != 0 || model.gravity[1] != 0 || model.gravity[2] != 0;
-  const Tensor<1, 3> g({model.gravity[0], model.gravity[1], model.gravity[2]});
-  std::vector<SymmetricTensor<2, 3>> eps(dpc);
-  std::vector<double> div(dpc);
-  std::vector<Tensor<1, 3>> phi(dpc);
+  Tensor<1, dim> g;
+  for (int a = 0; a < dim; ++a) g[a] = model.gravity[a];
+  std::vector<SymmetricTensor<2, dim>> eps(dpc);
+  std::vector<double> div(dpc), phi(dpc);
   // Eigenvalue bound of each distinct cell shape (a structured box has one per box).
   std::map<std::vector<long long>, double> shapes;
-  for (const auto& cell : d.dofs.active_cell_iterators()) {
+  for (const auto& cell : dofs.active_cell_iterators()) {
     fv.reinit(cell);
     Ke = 0;
     Me = 0;
     ge = 0;
     for (unsigned q = 0; q < quad.size(); ++q) {
-      const double w = fv.JxW(q);
+      const double w = fv.JxW(q) * t;
       for (unsigned i = 0; i < dpc; ++i) {
         eps[i] = fv[disp].symmetric_gradient(i, q);
         div[i] = fv[disp].divergence(i, q);
-        phi[i] = fv[disp].value(i, q);
+        phi[i] = fv.shape_value(i, q);  // of component comp[i] (FE_Q^3: primitive)
       }
       for (unsigned i = 0; i < dpc; ++i) {
         for (unsigned j = 0; j < dpc; ++j) {
           Ke(i, j) += (lambda * div[i] * div[j] + 2 * mu * (eps[i] * eps[j])) * w;
-          Me(i, j) += rho * (phi[i] * phi[j]) * w;
+          if (comp[i] == comp[j]) Me(i, j) += rho * phi[i] * phi[j] * w;
         }
-        if (has_gravity) ge(i) += rho * (g * phi[i]) * w;
+        if (has_gravity && comp[i] < dim) ge(i) += rho * g[comp[i]] * phi[i] * w;
       }
     }
     cell->get_dof_indices(ld);
@@ -263,8 +297,8 @@ DealiiSolver::DealiiSolver(const floe::fem::Model& model, int degree) : impl_(st
     if (has_gravity)
       for (unsigned i = 0; i < dpc; ++i) gravity_load(ld[i]) += ge(i);
     std::vector<long long> shape;
-    for (unsigned v = 1; v < 8; ++v)
-      for (int a = 0; a < 3; ++a) shape.push_back(std::llround((cell->vertex(v)[a] - cell->vertex(0)[a]) / tol));
+    for (unsigned v = 1; v < cell->n_vertices(); ++v)
+      for (int a = 0; a < dim; ++a) shape.push_back(std::llround((cell->vertex(v)[a] - cell->vertex(0)[a]) / tol));
     if (!shapes.count(shape)) shapes[shape] = largestEigenvalue(Ke, Me);
   }
   double w2 = 0;
@@ -273,9 +307,9 @@ DealiiSolver::DealiiSolver(const floe::fem::Model& model, int degree) : impl_(st
   // Boundary terms: tractions (f_i = integral of t . phi_i dA; `total` divided by the face's
   // area), the Winkler foundation (K_ij += integral of k phi_i,c phi_j,c dA) and the probe face.
   auto faceIntegral = [&](const floe::fem::Selection& sel, auto&& perFace) {
-    for (const auto& cell : d.dofs.active_cell_iterators())
+    for (const auto& cell : dofs.active_cell_iterators())
       for (unsigned f : cell->face_indices())
-        if (faceSelected(mesh, sel, cell, f)) {
+        if (faceSelected<dim>(mesh, sel, cell, f, z0)) {
           ffv.reinit(cell, f);
           cell->get_dof_indices(ld);
           perFace();
@@ -289,7 +323,7 @@ DealiiSolver::DealiiSolver(const floe::fem::Model& model, int degree) : impl_(st
         for (unsigned i = 0; i < dpc; ++i)
           for (unsigned j = 0; j < dpc; ++j)
             Ke(i, j) += wkl.k * ffv.shape_value_component(i, q, wkl.comp) * ffv.shape_value_component(j, q, wkl.comp) *
-                        ffv.JxW(q);
+                        ffv.JxW(q) * t;
       d.K.add(ld, Ke);
     });
     wk = std::max(wk, 2 * wkl.k / (rho * model.mesh.min_edge));  // a face node's spring over its mass, lumped: 2k / (rho h)
@@ -301,14 +335,15 @@ DealiiSolver::DealiiSolver(const floe::fem::Model& model, int degree) : impl_(st
     if (fo.traction) {
       double area = 0;
       faceIntegral(fo.sel, [&] {
-        for (unsigned q = 0; q < face_quad.size(); ++q) area += ffv.JxW(q);
+        for (unsigned q = 0; q < face_quad.size(); ++q) area += ffv.JxW(q) * t;
       });
       if (!(area > 0)) throw std::runtime_error("fem_dealii: traction: the selected face is empty");
-      Tensor<1, 3> t({fo.value[0], fo.value[1], fo.value[2]});
-      if (fo.total) t /= area;
+      std::array<double, 3> tr{fo.value[0], fo.value[1], fo.value[2]};
+      if (fo.total)
+        for (double& c : tr) c /= area;
       faceIntegral(fo.sel, [&] {
         for (unsigned q = 0; q < face_quad.size(); ++q)
-          for (unsigned i = 0; i < dpc; ++i) l.f(ld[i]) += (t * ffv[disp].value(i, q)) * ffv.JxW(q);
+          for (unsigned i = 0; i < dpc; ++i) l.f(ld[i]) += tr[comp[i]] * ffv.shape_value(i, q) * ffv.JxW(q) * t;
       });
     } else {
       // Point forces on floe's nodes (the vertices), as floe-fem applies them.
@@ -327,9 +362,9 @@ DealiiSolver::DealiiSolver(const floe::fem::Model& model, int degree) : impl_(st
     double area = 0;
     faceIntegral(model.probeSelection(), [&] {
       for (unsigned q = 0; q < face_quad.size(); ++q) {
-        area += ffv.JxW(q);
+        area += ffv.JxW(q) * t;
         for (unsigned i = 0; i < dpc; ++i)
-          d.probe_weight(ld[i]) += ffv.shape_value_component(i, q, model.probe_component) * ffv.JxW(q);
+          d.probe_weight(ld[i]) += ffv.shape_value_component(i, q, model.probe_component) * ffv.JxW(q) * t;
       }
     });
     if (!(area > 0)) throw std::runtime_error("fem_dealii: probe: the selected face is empty");
@@ -340,15 +375,17 @@ DealiiSolver::DealiiSolver(const floe::fem::Model& model, int degree) : impl_(st
   d.b.reinit(n);
 }
 
+template void DealiiSolver::build<2>(const floe::fem::Model&, int);
+template void DealiiSolver::build<3>(const floe::fem::Model&, int);
+
 DealiiSolver::~DealiiSolver() = default;
 
-std::size_t DealiiSolver::dofCount() const { return impl_->dofs.n_dofs(); }
+std::size_t DealiiSolver::dofCount() const { return impl_->n_dofs; }
 
 long long DealiiSolver::dofAt(const double x[3], int c) const { return impl_->find(x)[c]; }
 
 std::array<double, 3> DealiiSolver::dofPoint(std::size_t i) const {
-  const auto& p = impl_->support[i];
-  return {p[0], p[1], p[2]};
+  return impl_->support[i];
 }
 
 void DealiiSolver::stiffnessTimes(const std::vector<double>& u, std::vector<double>& f) const {

@@ -1,6 +1,7 @@
 // The deal.II side of floe-fem-dealii: its own mesh (GridGenerator), elements (FE_Q of degree 1
-// or 2, three components), boundary conditions, assembly (stiffness, consistent mass, loads,
-// Winkler foundation as a boundary stiffness) and UMFPACK direct solves. Nothing of floe's
+// or 2, three components, on hexahedra; or degree 1 on quadrilaterals for element: quad4, in
+// plane stress with the z component constrained), boundary conditions, assembly (stiffness,
+// consistent mass, loads, Winkler foundation as a boundary stiffness) and UMFPACK direct solves. Nothing of floe's
 // element library is used: the floe::fem::Model passed in only supplies the parsed scene keys,
 // the selections, and floe's vertex mesh, whose nodes are the coupling, probe and output points.
 //
@@ -57,6 +58,8 @@ class DealiiSolver {
   bool probeFaceMean(const std::vector<double>& u, double& mean) const;
 
  private:
+  template <int dim>
+  void build(const floe::fem::Model& model, int degree);
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::vector<std::size_t> node_dof_;

@@ -61,6 +61,63 @@ TEST_CASE("deal.II Q1 is floe-fem's plain hex8, and stiffer than its incompatibl
   CHECK(1 - q1 / inc > 0.02);               // by 3.0 % (docs/fem.md: full 16x4x4 is -3.7 % off)
 }
 
+// The 2D plate element (element: quad4, plane stress, thickness t): deal.II's Q1 on
+// quadrilaterals is floe's plain quad4 (formulation: full) of the same mesh; both solve the
+// plane-stress cantilever of tests/unit/fem/test_beam.cpp (8 x 2 mm, t = 2 mm, E = 1 GPa,
+// nu = 0.25, 0.64 N at the free end). Incompatible modes do not lock: Q1 is stiffer.
+TEST_CASE("deal.II quad4 is floe-fem's plain plane-stress quad4, and stiffer than its incompatible one",
+          "[fem_dealii][scene][2d]") {
+  const std::string dir = tempDir("fem-dealii-quad4-scene");
+  const std::string scene = dir + "/cantilever_2d.yaml";
+  writeFile(scene,
+            "scene: cantilever_2d\n"
+            "modules:\n"
+            "  fem:\n"
+            "    exec: floe-fem-implicit\n"
+            "    analysis: static\n"
+            "    element: quad4\n"
+            "    thickness: 2.0e-3\n"
+            "    material: {E: 1.0e9, nu: 0.25, rho: 900}\n"
+            "    mesh: {size: [8.0e-3, 2.0e-3, 0], divisions: [16, 4, 1]}\n"
+            "    fixed: [{face: xmin}]\n"
+            "    probe: {face: xmax, component: y}\n"
+            "    tractions: [{face: xmax, total: [0, -0.64, 0]}]\n"
+            "time: {steps: 1}\n");
+  const std::string q1 = summary(runScene(scene, "quad4-q1", kDealii));
+  const double tip = jsonNumber(q1, "tip_deflection_m");
+  const double full =
+      jsonNumber(summary(runScene(scene, "quad4-full", "--set modules.fem.formulation=full")), "tip_deflection_m");
+  const double inc = jsonNumber(summary(runScene(scene, "quad4-incompatible", "")), "tip_deflection_m");
+  std::printf("plane-stress cantilever 16x4: deal.II quad4 %.10e, floe quad4 full %.10e (rel. %.2e), incompatible %.6e\n",
+              tip, full, std::abs(tip / full - 1), inc);
+  CHECK(tip == Approx(full).epsilon(1e-9));  // tolerance: round-off of two direct solves
+  CHECK(jsonNumber(q1, "reaction_force_N") == Approx(-0.64).epsilon(1e-9));  // the load, through t and the edge
+  CHECK(1 - tip / inc > 0.02);               // locking: 2.8 % stiffer
+}
+
+// The coupled plate with a central crack (configs/plate_crack_pdfem.yaml, paper Section 4.2)
+// with the deal.II FEM regions, against the PD-only plate (configs/plate_crack_pd.yaml, the
+// reference of that scene) after 450 steps, when the tips are half-way to the edges. With the
+// FEM regions at 32 x 8 quads (the scene's comment: the paper's 8 x 2 quads of 25 dx pass the
+// edge load on too early or too late: floe-fem +2 dx, deal.II's consistent mass -5 dx at this
+// step, docs/fem.md) the tips are within 1 dx of the PD-only plate's.
+TEST_CASE("the coupled cracking plate with deal.II quad4 regions against the PD-only plate", "[fem_dealii][scene][2d]") {
+  const std::string steps = "--set time.steps=450";
+  const std::string pd_only = summary(runScene(source("configs/plate_crack_pd.yaml"), "plate-pd", steps));
+  const std::string coupled =
+      summary(runScene(source("configs/plate_crack_pdfem.yaml"), "plate-dealii",
+                       std::string(kDealii) + " " + steps +
+                           " --set modules.fem.mesh.boxes.0.divisions=[32,8,1]"
+                           " --set modules.fem.mesh.boxes.1.divisions=[32,8,1]"));
+  const double dx = 2.5e-4;
+  for (const char* key : {"crack_tip_left_m", "crack_tip_right_m"}) {
+    const double a = jsonNumber(pd_only, key), b = jsonNumber(coupled, key);
+    std::printf("plate at step 450: %s PD-only %+.6f m, PD + deal.II FEM %+.6f m (%.1f dx)\n", key, a, b, (b - a) / dx);
+    CHECK(std::abs(a) > 0.01);                 // half-way: the tips have run from the 5 mm pre-crack
+    CHECK(std::abs(b - a) <= 1.01 * dx);      // tolerance: 1 dx
+  }
+}
+
 // The converged 3D tip of this cantilever is -8.476e-5 m (+- 0.05 %): floe-fem-implicit's
 // incompatible hexahedra at 32x8x8 and 48x12x12 extrapolated with their observed order
 // (docs/fem.md), an independent element and code. Beam theory brackets it: Euler-Bernoulli
