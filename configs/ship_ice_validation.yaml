@@ -14,11 +14,11 @@
 # - 29.6 s of sailing (412,500 steps at the auto dt 7.177e-5 s): the widest waterline section
 #   (29.6 m aft of the stem) passes the ice edge at ~19.6 s, so the whole bow breadth is in the
 #   ice for the last ~10 s (steady_window_s in summary.json, docs/ship.md).
-# About 30 minutes on this 2-core machine (docs/ship.md); a benchmark, not a CI test.
+# 55-66 minutes on this 2-core machine with 2 PD threads (docs/ship.md); a benchmark, not a CI test.
 #   floe run configs/ship_ice_validation.yaml --out /tmp/validation
 #   /usr/bin/python3 tools/plot_ice_load.py /tmp/validation
 # Run-to-run scatter: the same with the sheet moved by 1e-6 m,
-#   --set modules.pd.origin.2=-0.8721990 (docs/ship.md).
+#   --set modules.pd.origin.2=-0.8721990: steady_ice_resistance_N +1.0 % (docs/ship.md).
 scene: ship_ice_validation
 modules:
   fem:
