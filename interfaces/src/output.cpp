@@ -368,12 +368,12 @@ void FieldSeriesWriter::resume(const std::string& dir, const std::string& name, 
 }
 
 std::string FieldSeriesWriter::writeDataset(const std::string& path, std::span<const double> v, int columns) {
-  pending_.push_back(Pending{path, std::vector<double>(v.begin(), v.end()), {}, columns});
+  pending_.push_back(Pending{path, std::vector<double>(v.begin(), v.end()), {}, columns, false});
   return path;
 }
 
 std::string FieldSeriesWriter::writeDataset(const std::string& path, std::span<const std::int64_t> v, int columns) {
-  pending_.push_back(Pending{path, {}, std::vector<std::int64_t>(v.begin(), v.end()), columns});
+  pending_.push_back(Pending{path, {}, std::vector<std::int64_t>(v.begin(), v.end()), columns, true});
   return path;
 }
 
@@ -414,7 +414,7 @@ void FieldSeriesWriter::writePending() {
   reserve(bytes);
   const std::string file_name = (std::filesystem::path(dir_) / h5_name_).string();
   for (const Pending& p : pending_) {
-    if (p.integer.empty() && !p.real.empty())
+    if (!p.is_integer)
       write2dOrFail(static_cast<hid_t>(file_), file_name, p.path, std::span<const double>(p.real), p.columns,
                     H5T_NATIVE_DOUBLE);
     else
