@@ -4,7 +4,10 @@
 interleaved, REPEAT times; time per step = (wall(LONG) - wall(SHORT)) / (LONG - SHORT) from
 summary.json's wall_s, so setup is excluded. Prints one JSON object (medians, pairwise ratios).
 
-    /usr/bin/python3 tools/ship_timing.py [--repeat 3] [--short 10] [--long 50] [--bin build/bin]
+    /usr/bin/python3 tools/ship_timing.py [--repeat 3] [--short 100] [--long 400] [--bin build/bin]
+
+(100 and 400 steps: the 10/50-step difference of the earlier default was dominated by noise on
+the 2-core machine, 22-29 ms against 16-22 ms for the same scene; docs/performance.md.)
 
 Uses only the Python standard library.
 """
@@ -29,8 +32,8 @@ def run(floe, scene, steps, out):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=3)
-    ap.add_argument("--short", type=int, default=10)
-    ap.add_argument("--long", type=int, default=50)
+    ap.add_argument("--short", type=int, default=100)
+    ap.add_argument("--long", type=int, default=400)
     ap.add_argument("--bin", default="build/bin")
     a = ap.parse_args()
     if not a.long > a.short > 0:
