@@ -76,6 +76,7 @@ class FieldSeriesWriter {
   // output step (detach).
   void attach();
   void detach();
+  std::string filePath() const;  // DIR/<name>_fields.h5 of the open series
 
   bool open_ = false;    // a series is open (its file may be closed between outputs)
   long long file_ = -1;  // hid_t, while attached

@@ -233,10 +233,12 @@ FieldSeriesWriter::Opened FieldSeriesWriter::open(const std::string& dir, const 
   return Opened::Fresh;
 }
 
+std::string FieldSeriesWriter::filePath() const { return (std::filesystem::path(dir_) / h5_name_).string(); }
+
 void FieldSeriesWriter::attach() {
   if (file_ >= 0) return;
   if (!open_) throw std::runtime_error("FieldSeriesWriter: write before open");
-  std::string path = (std::filesystem::path(dir_) / h5_name_).string();
+  std::string path = filePath();
   errno = 0;
   {
     std::ofstream marker(writingMarker(path));
@@ -258,11 +260,11 @@ void FieldSeriesWriter::detach() {
   // close that fails half-way may leave a file HDF5 cannot open. It is then not closed.
   if (H5Fflush(f, H5F_SCOPE_GLOBAL) < 0) {
     file_ = -1;
-    writeFailed((std::filesystem::path(dir_) / h5_name_).string(), "HDF5 cannot flush it");
+    writeFailed(filePath(), "HDF5 cannot flush it");
   }
   herr_t st = H5Fclose(f);
   file_ = -1;
-  const std::string path = (std::filesystem::path(dir_) / h5_name_).string();
+  const std::string path = filePath();
   if (st < 0) writeFailed(path, "HDF5 cannot close it");
   std::error_code ec;
   std::filesystem::remove(writingMarker(path), ec);  // complete
@@ -378,7 +380,7 @@ std::string FieldSeriesWriter::writeDataset(const std::string& path, std::span<c
 }
 
 void FieldSeriesWriter::reserve(std::uint64_t bytes) {
-  const std::string path = (std::filesystem::path(dir_) / h5_name_).string();
+  const std::string path = filePath();
   int* fd = nullptr;
   if (H5Fget_vfd_handle(static_cast<hid_t>(file_), H5P_DEFAULT, reinterpret_cast<void**>(&fd)) < 0 || !fd)
     return;  // (not the POSIX driver: written without a reservation)
@@ -412,7 +414,7 @@ void FieldSeriesWriter::writePending() {
   for (const Pending& p : pending_) bytes += 8 * (p.real.size() + p.integer.size()) + 4096;
   attach();
   reserve(bytes);
-  const std::string file_name = (std::filesystem::path(dir_) / h5_name_).string();
+  const std::string file_name = filePath();
   for (const Pending& p : pending_) {
     if (!p.is_integer)
       write2dOrFail(static_cast<hid_t>(file_), file_name, p.path, std::span<const double>(p.real), p.columns,
@@ -532,7 +534,7 @@ void FieldSeriesWriter::writeXdmf() const {
 void FieldSeriesWriter::close() {
   if (file_ >= 0 && H5Fclose(static_cast<hid_t>(file_)) >= 0) {
     std::error_code ec;
-    std::filesystem::remove(writingMarker((std::filesystem::path(dir_) / h5_name_).string()), ec);
+    std::filesystem::remove(writingMarker(filePath()), ec);
   }
   file_ = -1;
   open_ = false;

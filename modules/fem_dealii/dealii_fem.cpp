@@ -91,8 +91,7 @@ void DealiiFem::buildInterface() {
   interface_dof_.clear();
   const auto& nodes = model_.interface_nodes;
   if (degree_ == 1) {
-    interface_.cell_type =
-        cells::name(model_.type == floe::fem::ElementType::Hex8 ? cells::CellType::Hex8 : cells::CellType::Quad4);
+    interface_.cell_type = cells::name(floe::fem::cellType(model_.type));
     for (std::int64_t nd : nodes)
       for (int c = 0; c < 3; ++c) {
         interface_.points.push_back(model_.mesh.x[3 * nd + c]);
@@ -364,9 +363,7 @@ void DealiiFem::scalars(floe::Scalars& out) const {
 
 void DealiiFem::writeOutput(const floe::OutputRequest& request) {
   if (!writer_.isOpen() && writer_.open(request.dir, request.name) == floe::FieldSeriesWriter::Opened::Fresh)
-    writer_.setMesh(model_.mesh.x,
-                    model_.type == floe::fem::ElementType::Hex8 ? floe::Topology::Hexahedron : floe::Topology::Quadrilateral,
-                    model_.mesh.conn);
+    writer_.setMesh(model_.mesh.x, floe::fem::fieldTopology(model_.type), model_.mesh.conn);
   const std::size_t nn = model_.mesh.nodeCount();
   std::vector<double> d(nn * 3), v(nn * 3);
   for (std::size_t nd = 0; nd < nn; ++nd)

@@ -240,7 +240,10 @@ void DealiiSolver::build(const floe::fem::Model& model, int degree) {
       }
   if (dim == 2)
     for (std::size_t i = 0; i < n; ++i)
-      if (component_[i] == 2) constrained_[i] = 1;  // the plane's z: zero
+      if (component_[i] == 2) {  // the plane's z: zero, whatever a velocity BC gives it
+        constrained_[i] = 1;
+        prescribed_velocity_[i] = 0.0;
+      }
 
   DynamicSparsityPattern dsp(n);
   DoFTools::make_sparsity_pattern(dofs, dsp);
@@ -251,11 +254,10 @@ void DealiiSolver::build(const floe::fem::Model& model, int degree) {
   // Linear elasticity: K_ij = integral of lambda div(phi_i) div(phi_j) + 2 mu eps(phi_i) : eps(phi_j),
   // M_ij = integral of rho phi_i . phi_j (the z component's mass too in 2D, for the eigenvalue
   // bound; its rows are constrained); Gauss rule of degree + 1 points per direction. Plane
-  // stress (2D): lambda* = 2 lambda mu / (lambda + 2 mu) = E nu / (1 - nu^2), every integral
-  // times the thickness t.
+  // stress (2D): lambda* = E nu / (1 - nu^2), every integral times the thickness t.
   const double E = model.material.E, nu = model.material.nu, rho = model.material.rho;
-  const double lambda3 = E * nu / ((1 + nu) * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
-  const double lambda = dim == 3 ? lambda3 : 2 * lambda3 * mu / (lambda3 + 2 * mu);
+  const double mu = E / (2 * (1 + nu));
+  const double lambda = dim == 3 ? E * nu / ((1 + nu) * (1 - 2 * nu)) : E * nu / (1 - nu * nu);
   const QGauss<dim> quad(static_cast<unsigned>(degree + 1));
   const QGauss<dim - 1> face_quad(static_cast<unsigned>(degree + 1));
   FEValues<dim> fv(mapping, fe, quad, update_values | update_gradients | update_JxW_values);

@@ -108,25 +108,21 @@ void ResultsFile::append(std::uint64_t step, double time, const std::vector<doub
     history_.push_back(s);
     history_.insert(history_.end(), values.begin(), values.end());
   }
-  if (rows_ % kFlushRows == 0) {
-    flush();
-  } else if (!replaying_ && publishDue(wallSeconds())) {
-    // For readers only (not recorded: the bytes do not depend on it).
-    errno = 0;
-    if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) failed("HDF5 cannot flush it");
-    publish(false);
-  }
+  if (rows_ % kFlushRows == 0) flush();
+  else if (!replaying_ && publishDue(wallSeconds())) flushFile(false);  // for readers: not recorded
 }
 
 double ResultsFile::wallSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-void ResultsFile::flush() {
+void ResultsFile::flush() { flushFile(true); }
+
+void ResultsFile::flushFile(bool record) {
   if (file_ < 0) return;
   errno = 0;
   if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) failed("HDF5 cannot flush it");
-  if (keep_history_) flushes_.push_back(static_cast<double>(rows_));
+  if (record && keep_history_) flushes_.push_back(static_cast<double>(rows_));
   if (!replaying_) publish(false);
 }
 

@@ -52,6 +52,8 @@ class ResultsFile {
  private:
   long long create1d(const std::string& path);
   void extend(long long set, const double* v);
+  // H5Fflush, kept in flushes() where `record`, then a copy for readers when one is due.
+  void flushFile(bool record);
   void publish(bool force);  // the flushed .part -> results.h5 (tmp + rename)
   static double wallSeconds();
   bool publishDue(double now) const { return now - last_publish_ >= std::max(1.0, 20 * publish_cost_); }

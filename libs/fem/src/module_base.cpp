@@ -266,9 +266,7 @@ void FemModuleBase::scalars(floe::Scalars& out) const {
 
 void FemModuleBase::writeOutput(const floe::OutputRequest& request) {
   if (!writer_.isOpen() && writer_.open(request.dir, request.name) == floe::FieldSeriesWriter::Opened::Fresh) {
-    writer_.setMesh(model_.mesh.x,
-                    model_.type == ElementType::Hex8 ? floe::Topology::Hexahedron : floe::Topology::Quadrilateral,
-                    model_.mesh.conn);
+    writer_.setMesh(model_.mesh.x, fieldTopology(model_.type), model_.mesh.conn);
   }
   const std::size_t nn = model_.mesh.nodeCount();
   const int dim = model_.dim;

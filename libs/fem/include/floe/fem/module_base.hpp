@@ -31,6 +31,10 @@ void femScalars(floe::Scalars& out, double kinetic, double strain, double work, 
 // The `guard` section every FEM module reads (energy_growth >= 1, window in 1 .. 1e6); absent keys
 // keep the values passed in.
 void readGuardKeys(const floe::Params& params, double& energy_growth, int& window);
+// The field files' cell topology of an element type.
+inline floe::Topology fieldTopology(ElementType t) {
+  return t == ElementType::Hex8 ? floe::Topology::Hexahedron : floe::Topology::Quadrilateral;
+}
 // A checkpoint written with another dt is refused, naming the file and both steps.
 void checkCheckpointDt(const std::string& kind, const std::string& path, double saved_dt, double dt);
 // Stops the run when a displacement component exceeds ten times the body's size (its bounding
