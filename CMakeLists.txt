@@ -23,6 +23,7 @@ add_compile_options(-Wall -Wextra)
 # modules below: the PD kernel library, whose bond loop only vectorises with FMA contraction and
 # errno-free sqrt. Its results stay bitwise independent of the thread count (every particle is
 # summed by the same code in the same order); they depend on the compiler, as every float code does.
+# The bond loop (pd_kernel.cpp) also gets -fno-trapping-math (modules/pd/CMakeLists.txt).
 add_compile_options(-ffp-contract=off)
 set(FLOE_FMA_TARGETS floe_pd_core)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")

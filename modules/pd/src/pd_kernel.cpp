@@ -39,7 +39,10 @@ struct BondConst {
 // G (in double, from the two particles' weights gs = G_i + G_j per direction); the bond law
 // (BondLaw::BondConstants) gives out = its failure test (eq. 4 and the compressive limit) and
 // fs = c G beta V s / r (eq. 2) before the bond mask. For R = double every expression is the one
-// of the exact kernel (bitwise the same results).
+// of the exact kernel (bitwise the same results). Every product that is added is an explicit
+// std::fma (the ones GCC's -ffp-contract=fast formed before they were written out), so the bits
+// do not depend on how the compiler contracts or if-converts the loop (pd_kernel.cpp is compiled
+// with -fno-trapping-math, modules/pd/CMakeLists.txt).
 template <class R, bool k3D, bool kCorrection>
 struct Bond {
   R px, py, pz, num, rl;
@@ -51,15 +54,15 @@ struct Bond {
     px = b.xx + ex;
     py = b.xy + ey;
     pz = b.xz + ez;
-    const R r2 = k3D ? px * px + py * py + pz * pz : px * px + py * py;
-    num = k3D ? ex * (b.tx + ex) + ey * (b.ty + ey) + ez * (b.tz + ez) : ex * (b.tx + ex) + ey * (b.ty + ey);
+    const R r2 = k3D ? std::fma(pz, pz, std::fma(px, px, py * py)) : std::fma(px, px, py * py);
+    num = k3D ? std::fma(ez, b.tz + ez, std::fma(ex, b.tx + ex, ey * (b.ty + ey))) : std::fma(ex, b.tx + ex, ey * (b.ty + ey));
     const R rr = std::sqrt(r2);
     rl = rr + b.L;
     out = b.law.broken(num, rl);  // eq. 4 (+ compressive limit)
     G = 1.0;
     if constexpr (kCorrection) {
-      G = b.hx * gsx + b.hy * gsy;
-      if constexpr (k3D) G += b.hz * gsz;
+      G = std::fma(b.hy, gsy, b.hx * gsx);
+      if constexpr (k3D) G = std::fma(b.hz, gsz, G);
     }
     fs = b.law.forceScale(G, num, rr, rl);  // c G beta V s / r (eq. 2)
   }
@@ -105,24 +108,27 @@ inline std::int64_t bondGroup(const BondConst<R>* bc, int n, const double* __res
   for (int i = 0; i < n; ++i) {
     const double ui = uxi[i], vi = uyi[i], wi = k3D ? uzi[i] : 0.0;
     double ax = fxr[i], ay = fyr[i], az = k3D ? fzr[i] : 0.0;
-    std::uint64_t m = bw[i];
+    // Each bond tests its own bit in the mask word as loaded (no bond waits for the failure
+    // test of the one before it); the bits of the bonds that break now are cleared at the end.
+    const std::uint64_t m0 = bw[i];
+    std::uint64_t cleared = 0;
 #pragma GCC unroll 8
     for (int j = 0; j < NK; ++j) {
       const BondConst<R>& b = bc[j];
       const Bond<R, k3D, kCorrection> d(b, uxj[j][i] - ui, uyj[j][i] - vi, k3D ? uzj[j][i] - wi : 0.0,
                                         kCorrection ? gxi[i] + gxj[j][i] : 0.0, kCorrection ? gyi[i] + gyj[j][i] : 0.0,
                                         kCorrection && k3D ? gzi[i] + gzj[j][i] : 0.0);
-      const bool had = (m & b.bit) != 0;
+      const bool had = (m0 & b.bit) != 0;
       const bool brk = had & d.out;
       const bool alive = had & !brk;
-      m = brk ? (m & ~b.bit) : m;
+      cleared |= brk ? b.bit : 0;
       const double fs = ifAlive<R>(alive, d.fs);
-      ax += fs * static_cast<double>(d.px);
-      ay += fs * static_cast<double>(d.py);
-      if constexpr (k3D) az += fs * static_cast<double>(d.pz);
+      ax = std::fma(fs, static_cast<double>(d.px), ax);
+      ay = std::fma(fs, static_cast<double>(d.py), ay);
+      if constexpr (k3D) az = std::fma(fs, static_cast<double>(d.pz), az);
       nb += brk ? 1 : 0;
     }
-    bw[i] = m;
+    bw[i] = m0 & ~cleared;
     fxr[i] = ax;
     fyr[i] = ay;
     if constexpr (k3D) fzr[i] = az;
@@ -230,9 +236,9 @@ void Model::forceKernel() {
         const bool alive = had & !brk;
         bw[i] = brk ? (m & ~b.bit) : m;
         const double fs = ifAlive<R>(alive, d.fs);
-        fxr[i] += fs * static_cast<double>(d.px);
-        fyr[i] += fs * static_cast<double>(d.py);
-        if constexpr (k3D) fzr[i] += fs * static_cast<double>(d.pz);
+        fxr[i] = std::fma(fs, static_cast<double>(d.px), fxr[i]);
+        fyr[i] = std::fma(fs, static_cast<double>(d.py), fyr[i]);
+        if constexpr (k3D) fzr[i] = std::fma(fs, static_cast<double>(d.pz), fzr[i]);
         if constexpr (kEnergy) {
           const double s = static_cast<double>(d.num) / (static_cast<double>(b.L) * static_cast<double>(d.rl));  // eq. 3
           // 1/2 sum_j (1/2 c s^2 |xi|) V_j. Double: the select of the exact kernel, since GCC's
