@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace floe {
@@ -64,8 +65,7 @@ class FieldSeriesWriter {
                 std::size_t n_cells; std::vector<Attribute> attributes; };
 
   // A dataset of the output under way, kept until writePending().
-  struct Pending { std::string path; std::vector<double> real; std::vector<std::int64_t> integer; int columns;
-                   bool is_integer; };
+  struct Pending { std::string path; std::variant<std::vector<double>, std::vector<std::int64_t>> values; int columns; };
   std::string writeDataset(const std::string& path, std::span<const double> values, int columns);
   std::string writeDataset(const std::string& path, std::span<const std::int64_t> values, int columns);
   // Reserves the disk space of the kept datasets, writes them and closes the file.

@@ -9,13 +9,15 @@
 
 #include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
+#include <variant>
 
 namespace floe {
 
@@ -370,12 +372,12 @@ void FieldSeriesWriter::resume(const std::string& dir, const std::string& name, 
 }
 
 std::string FieldSeriesWriter::writeDataset(const std::string& path, std::span<const double> v, int columns) {
-  pending_.push_back(Pending{path, std::vector<double>(v.begin(), v.end()), {}, columns, false});
+  pending_.push_back(Pending{path, std::vector<double>(v.begin(), v.end()), columns});
   return path;
 }
 
 std::string FieldSeriesWriter::writeDataset(const std::string& path, std::span<const std::int64_t> v, int columns) {
-  pending_.push_back(Pending{path, {}, std::vector<std::int64_t>(v.begin(), v.end()), columns, true});
+  pending_.push_back(Pending{path, std::vector<std::int64_t>(v.begin(), v.end()), columns});
   return path;
 }
 
@@ -396,7 +398,7 @@ void FieldSeriesWriter::reserve(std::uint64_t bytes) {
   std::filesystem::remove(writingMarker(path), ec);
   errno = err;
   char what[160];
-  if (in_step_ || !steps_.empty())
+  if (!steps_.empty())  // from endStep(); a fixed mesh is written before the first output
     std::snprintf(what, sizeof what, "cannot reserve %llu bytes for output %zu (t = %g s); the file is left as its "
                   "last output left it", static_cast<unsigned long long>(bytes), steps_.size() - 1, steps_.back().time);
   else
@@ -411,18 +413,19 @@ void FieldSeriesWriter::writePending() {
   // name heap (HDF5 moves it to a block twice as large when it fills; ~32 bytes a name) and
   // 64 KiB for B-tree splits and the rest.
   std::uint64_t bytes = 65536 + 64 * (steps_.size() + static_cast<std::uint64_t>(mesh_version_));
-  for (const Pending& p : pending_) bytes += 8 * (p.real.size() + p.integer.size()) + 4096;
+  for (const Pending& p : pending_)
+    bytes += 8 * std::visit([](const auto& v) { return v.size(); }, p.values) + 4096;
   attach();
   reserve(bytes);
   const std::string file_name = filePath();
-  for (const Pending& p : pending_) {
-    if (!p.is_integer)
-      write2dOrFail(static_cast<hid_t>(file_), file_name, p.path, std::span<const double>(p.real), p.columns,
-                    H5T_NATIVE_DOUBLE);
-    else
-      write2dOrFail(static_cast<hid_t>(file_), file_name, p.path, std::span<const std::int64_t>(p.integer), p.columns,
-                    H5T_NATIVE_INT64);
-  }
+  for (const Pending& p : pending_)
+    std::visit(
+        [&](const auto& v) {
+          using T = typename std::decay_t<decltype(v)>::value_type;
+          write2dOrFail(static_cast<hid_t>(file_), file_name, p.path, std::span<const T>(v), p.columns,
+                        std::is_same_v<T, double> ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT64);
+        },
+        p.values);
   pending_.clear();
   detach();
 }
