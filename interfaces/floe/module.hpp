@@ -103,6 +103,11 @@ struct StepInfo {
   // Global sums of the "sum:" scalars all modules reported after the previous step (empty at
   // step 0). Names without the "sum:" prefix.
   const std::map<std::string, double>* global = nullptr;
+  // The orchestrator records this step's scalars (results.h5 at output.interval and the last
+  // step; every step with --record or time.stop_when). When false, a scalar that costs work of
+  // its own may be left at its last value: nobody reads it (wire::kStepScalarsUnrecorded). The
+  // "sum:" scalars are read every step.
+  bool scalars_recorded = true;
   double globalOr(const std::string& name, double fallback) const;
 };
 

@@ -31,7 +31,8 @@ enum class Type : std::uint16_t {
   Setup = 4,        // reply dt: the module's stable time step
   GetMesh = 5,      // name: mesh; reply blocks "points" (n x 3) and "cells" (m x k, Int64), text: cell type
   Initialize = 6,   // dt: the common time step; reply like Step (step-0 outputs)
-  Step = 7,         // blocks: input fields "mesh.field" and "global" (names in text); reply:
+  Step = 7,         // blocks: input fields "mesh.field" and "global" (names in text); aux bit 0
+                    // (kStepScalarsUnrecorded): the reply's scalars are not recorded; reply:
                     // output fields and "scalars" (names in text, one per line)
   Output = 8,       // name: output dir, text: instance name, aux: output index (bit 63: last)
   Finalize = 9,     // reply block "results" (names in text)
@@ -40,6 +41,12 @@ enum class Type : std::uint16_t {
   SetMesh = 12,     // name: an adopted mesh, text: cell type; blocks "points", "cells" (Int64)
   Error = 127,      // text: message, name: key path of a configuration error (may be empty)
 };
+
+// STEP's aux bit 0: the orchestrator records nothing of this step's scalars (not in results.h5,
+// traffic.h5 or a stop test), so a module may skip diagnostics that only feed them (PD's strain
+// energy). The "sum:" scalars are read every step (global sums), whatever the bit. Clear:
+// recorded, which is what an orchestrator that never sets the bit means.
+constexpr std::uint64_t kStepScalarsUnrecorded = 1;
 
 const char* typeName(std::uint16_t type);
 inline std::uint16_t replyOf(Type t) { return static_cast<std::uint16_t>(t) | kReplyBit; }

@@ -198,7 +198,7 @@ class Runner {
           if (dot == std::string::npos) throw std::runtime_error("STEP block without mesh.field name: " + b);
           module_.readData(b.substr(0, dot), b.substr(dot + 1), msg.block(i));
         }
-        StepInfo info{in.step, in.time, in.dt, &globals_};
+        StepInfo info{in.step, in.time, in.dt, &globals_, (in.aux & wire::kStepScalarsUnrecorded) == 0};
         module_.advance(info);
         replyStep(type, in.step + 1, in.time + in.dt);
         return true;

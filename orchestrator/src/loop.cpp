@@ -322,13 +322,19 @@ bool TimeLoop::stopNow(long long done) {
   return v < scene_.stop_when->below;
 }
 
+// Whether the scalars after step `done` are read: results.h5 (the run loop's record() below), a
+// traffic recording (every step) and time.stop_when (every step: a stop records its step).
+bool TimeLoop::scalarsRecorded(long long done) const {
+  return traffic_.isOpen() || scene_.stop_when || done % scene_.output_interval == 0 || done == plan_.steps;
+}
+
 void TimeLoop::sendStep(Link& l, long long n) {
   mapInputs(l);
   l.out_blocks.clear();
   for (Exchange* ex : l.inputs)
     l.out_blocks.push_back({ex->dst_block, static_cast<std::uint32_t>(ex->dst_field.components), &ex->buffer, {}});
   if (!global_names_.empty()) l.out_blocks.push_back({"global", 1, nullptr, global_values_});
-  links_.ask(l, Type::Step, stepHeader(n, pos_.dt, global_text_), l.out_blocks);
+  links_.ask(l, Type::Step, stepHeader(n, pos_.dt, global_text_, scalarsRecorded(n + 1)), l.out_blocks);
   if (traffic_.isOpen()) recordInputs(l, static_cast<std::uint64_t>(n));
 }
 

@@ -52,6 +52,7 @@ class TimeLoop {
   void initialize();
   void declareColumns();  // the columns of results.h5 and the global sums
   void advance(long long n);  // step n: every level in turn
+  bool scalarsRecorded(long long done) const;
   void sendStep(Link& l, long long n);
   // time.stop_when after `done` steps: true to stop; an error when the scalar is not finite.
   bool stopNow(long long done);

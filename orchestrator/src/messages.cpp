@@ -31,12 +31,13 @@ wire::Header initializeHeader(double dt, const std::string& needed) {
   return h;
 }
 
-wire::Header stepHeader(long long step, double dt, const std::string& global_text) {
+wire::Header stepHeader(long long step, double dt, const std::string& global_text, bool scalars_recorded) {
   wire::Header h;
   h.step = static_cast<std::uint64_t>(step);
   h.time = step * dt;
   h.dt = dt;
   h.text = global_text;
+  h.aux = scalars_recorded ? 0 : wire::kStepScalarsUnrecorded;
   return h;
 }
 

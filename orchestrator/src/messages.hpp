@@ -31,7 +31,8 @@ wire::Header getMeshHeader(const std::string& mesh);
 // INITIALIZE: the time step and the written fields that anyone reads ("mesh.field" lines).
 wire::Header initializeHeader(double dt, const std::string& needed);
 
-// STEP n (from t = n dt to (n + 1) dt); `global_text` names the values of the "global" block.
-wire::Header stepHeader(long long step, double dt, const std::string& global_text);
+// STEP n (from t = n dt to (n + 1) dt); `global_text` names the values of the "global" block;
+// `scalars_recorded`: whether the reply's scalars are recorded (wire::kStepScalarsUnrecorded).
+wire::Header stepHeader(long long step, double dt, const std::string& global_text, bool scalars_recorded);
 
 }  // namespace floe::orch

@@ -161,7 +161,8 @@ void Replay::steps() {
       inputs[b] = tr_.row(inst_, "in", order[b], static_cast<std::uint64_t>(n));
       blocks[b] = {order[b], static_cast<std::uint32_t>(tr_.components(inst_, "in", order[b])), nullptr, inputs[b]};
     }
-    links_.ask(l_, Type::Step, stepHeader(n, pos_.dt, global_text), blocks);
+    // A recording holds every step's scalars, and they are compared: every step is recorded.
+    links_.ask(l_, Type::Step, stepHeader(n, pos_.dt, global_text, true), blocks);
     links_.await(links_.all(), scene_.timeout_s,
                  [&](Link&, InMessage&& m) { compareReply(m, static_cast<std::uint64_t>(n) + 1); });
     progress_.show(n + 1, steps_, pos_.dt, false);

@@ -296,7 +296,8 @@ void Model::computeForces(bool energy) {
   double e = 0;
   std::int64_t nb = 0;
   for (std::size_t r = 0; r < rows_.size(); ++r) { e += row_e_[r]; nb += row_broken_[r]; }
-  sums_.strain = energy ? e * volume_ : 0.0;
+  if (energy) sums_.strain = e * volume_;
+  sums_.strain_computed = energy;
   sums_.broken = nb;
 }
 
@@ -305,10 +306,10 @@ void Model::computeForces(bool energy) {
 // Step n adds the f^n half of the past interval (A, with u^n - u^{n-1} = dt v^{n-1/2}, the
 // velocity before the integration) and keeps the f^n half of the coming one (B, with
 // u^{n+1} - u^n = dt v^{n+1/2}) in pending_work_ for step n + 1.
-void Model::step(std::uint64_t n, double dt, const double* adr_global) {
+void Model::step(std::uint64_t n, double dt, const double* adr_global, bool want_energy) {
   using Clock = std::chrono::steady_clock;
   const auto t_begin = Clock::now();
-  computeForces(cfg_.energy);
+  computeForces(cfg_.energy && want_energy);
   const auto t_force = Clock::now();
   double external = 0;
   const bool past = !first_step_;  // no interval before t_0

@@ -90,7 +90,7 @@ struct Config {
   std::vector<VectorRegion> body_force;        // [N/m^3]
   std::vector<VectorRegion> initial_velocity;  // [m/s]
   bool adr = false;     // adaptive dynamic relaxation instead of physical dynamics
-  bool energy = true;   // compute strain energy every step (scalars)
+  bool energy = true;   // compute the strain energy (scalars, guard) on the steps that ask for it
   // `precision: mixed`: the bond arithmetic in float (eta, stretch, failure test, bond force);
   // u, v, f, the sums over the bonds and the integration stay double (pd_kernel.cpp).
   bool mixed_precision = false;
@@ -114,6 +114,9 @@ struct SheetBending {
 
 struct StepSums {
   double kinetic = 0, strain = 0;
+  // Whether `strain` is this step's (Config::energy and the step asked for it); otherwise it
+  // holds the last computed value (0 before the first).
+  bool strain_computed = false;
   // Kinetic energy of the integrated mass: = kinetic (physical density); ADR: with the fictitious
   // density lambda, the mass the damped iteration actually moves (energy-balance guard).
   double kinetic_mass = 0;
@@ -173,8 +176,10 @@ class Model {
   double stableTimeStep() const;  // eq. 14, minimum over particles
   void initialize(double dt);     // ADR fictitious density needs dt
   // Advance t_n -> t_{n+1}. adr_global: {num, den} summed over all modules after the previous
-  // step, or nullptr to use this model's own sums of the previous step.
-  void step(std::uint64_t n, double dt, const double* adr_global = nullptr);
+  // step, or nullptr to use this model's own sums of the previous step. want_energy: compute
+  // the strain energy on this step (with Config::energy; the bond forces are bitwise the same
+  // either way: pd_kernel.cpp).
+  void step(std::uint64_t n, double dt, const double* adr_global = nullptr, bool want_energy = true);
   const StepSums& sums() const { return sums_; }
   const PhaseTimes& phaseTimes() const { return phase_; }
   // Extra forces (contact, gravity and buoyancy; modules/pd/src/contact.*): called every step

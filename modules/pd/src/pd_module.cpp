@@ -492,7 +492,9 @@ void PdModule::advance(const floe::StepInfo& step) {
     global[1] = step.global->at("adr_den");
     g = global;
   }
-  model_.step(step.step, step.dt, g);
+  // The strain energy only where it is read: the recorded steps' scalars and the guard on those
+  // steps (checkGuards). Elsewhere the grouped bond loop runs, with the same forces bitwise.
+  model_.step(step.step, step.dt, g, step.scalars_recorded);
   if (ship_.contact.crushing_at_contact) {  // contact.hpp: crushing as the only failure at the contact
     model_.crushParticles(ship_.overrunSites());
     model_.setUnbreakable(ship_.crushingSites());
@@ -509,11 +511,14 @@ void PdModule::advance(const floe::StepInfo& step) {
 // Energy balance: bond breaking and ADR damping only dissipate, so a stable run never holds
 // more than E0 + W (initial energy + work of the non-bond forces, StepSums::work); the run stops
 // when E = K + U exceeds guard.energy_growth x (E0 + max(W, 0)) + work_floor x W_abs + floor.
-// U is the strain energy when `energy: true`; with `energy: false` it is not computed and the
-// bound is checked on K alone (K <= E: the same bound holds, and an instability grows K as fast).
+// U is the strain energy where it is computed: `energy: true` on the steps whose scalars are
+// recorded (output.interval; every step with --record or time.stop_when). Elsewhere, and with
+// `energy: false`, the bound is checked on K alone (K <= E: the same bound holds, and an
+// instability grows K as fast).
 void PdModule::checkGuards(const floe::StepInfo& step) {
   const auto& s = model_.sums();
-  const double e = s.kinetic + (cfg_.energy ? s.strain : 0.0);
+  const bool with_strain = cfg_.energy && s.strain_computed;
+  const double e = s.kinetic + (with_strain ? s.strain : 0.0);
   char buf[1024];
   if (!std::isfinite(e)) {
     const auto& sites = model_.particleSites();
@@ -561,7 +566,7 @@ void PdModule::checkGuards(const floe::StepInfo& step) {
   guard_.work += s.work;
   guard_.work_abs += std::abs(s.work);
   if ((step.step + 1) % static_cast<std::uint64_t>(guard_.window) != 0) return;
-  const double E = s.kinetic_mass + (cfg_.energy ? s.strain : 0.0);
+  const double E = s.kinetic_mass + (with_strain ? s.strain : 0.0);
   // Leapfrog: K and U at t_n, the work up to t_n. ADR reports K at t_{n+1/2}: the work up to
   // t_{n+1/2} (+ the f^n half of the coming interval).
   const double work = guard_.work + (cfg_.adr ? model_.pendingWork() : 0.0);
@@ -584,7 +589,10 @@ void PdModule::checkGuards(const floe::StepInfo& step) {
                 "the run creates energy; fastest particle %zu at (%.6g, %.6g, %.6g) m, |v| = %.4g m/s; dt %.6g s vs "
                 "stable dt %.6g s: %s",
                 static_cast<unsigned long long>(step.step), step.time,
-                cfg_.energy ? "kinetic + elastic energy" : "kinetic energy (energy: false)", E, guard_.energy_growth,
+                with_strain ? "kinetic + elastic energy"
+                            : (cfg_.energy ? "kinetic energy (strain energy not computed this step)"
+                                           : "kinetic energy (energy: false)"),
+                E, guard_.energy_growth,
                 guard_.e0, std::max(work, 0.0), floor, worst,
                 x[0], x[1], x[2], vmax, step.dt, stable_dt_, hint.c_str());
   throw std::runtime_error(buf);

@@ -53,12 +53,15 @@ TEST_CASE("SET_MESH names the mesh and the cell type and views the given arrays"
 }
 
 TEST_CASE("STEP n starts at t = n dt and names the global sums", "[messages]") {
-  floe::wire::Header h = stepHeader(6, 0.25, "energy\n");
+  floe::wire::Header h = stepHeader(6, 0.25, "energy\n", true);
   CHECK(h.step == 6);
   CHECK(h.time == 1.5);  // 6 x 0.25, exact in binary
   CHECK(h.dt == 0.25);
   CHECK(h.text == "energy\n");
   CHECK(h.blocks.empty());
+  // Recorded scalars: aux clear, which is also what an orchestrator that never sets the bit sends.
+  CHECK(h.aux == 0);
+  CHECK(stepHeader(6, 0.25, "energy\n", false).aux == floe::wire::kStepScalarsUnrecorded);
 }
 
 TEST_CASE("INITIALIZE carries the time step and the fields read by others; GET_MESH the mesh", "[messages]") {

@@ -1,0 +1,243 @@
+#!/usr/bin/python3
+"""The speed sweep on the validation scene (issue 12, item 5): steady_ice_resistance_N against
+speed, beside Lindqvist (1989) and Riska et al. (1997), as in the paper's Fig. 14.
+
+Run the cases (one `floe run` each; hours: docs/ship.md gives the wall times):
+
+    /usr/bin/python3 tools/validation_sweep.py run --speeds 2 7 --out /tmp/vsweep [--floe build/bin/floe]
+
+Plot finished runs (any run directories of configs/ship_ice_validation.yaml, e.g. the shipped
+scene's at 3 kn; --pair REF RUN adds the run-to-run scatter of two runs at one speed):
+
+    /usr/bin/python3 tools/validation_sweep.py plot /tmp/vsweep/v2 /tmp/v /tmp/vsweep/v7 \\
+        --pair /tmp/v /tmp/v_shift --out /tmp/vsweep
+
+Each case is the validation scene at `modules.hull.speed_knots = v`, sailing until the whole
+bow breadth has been in the ice for `--window` s (default 10.3): the widest waterline section
+(bow_length aft of the stem, the stem starting 0.6 m before the ice edge) passes x = 0 at
+(bow_length + 0.6) / v. The ice is lengthened in x where the stem would come closer than 11 m
+to the PD region's end (as in the scene at 3 kn: stem at 45.5 m, PD to 56 m), with the FEM's
+fixed x face 44 m beyond it, as in the scene (>= 3 l_c from the stem). Everything else is the
+scene's. Lindqvist's and Riska's values come from `floe lindqvist` at the same speed.
+
+The plot: floe's steady resistance (mean over the full-engagement window); its error bar is the
+run-to-run scatter where a --pair is given at that speed, else the spread (min to max) of the
+2-s window means inside the steady window, drawn thinner. Lindqvist's crushing + bending with
+its speed factor (the reference issue 12 names), without it (static), his total, and Riska's
+total. Writes DIR/validation_speed.json, DIR/validation_speed.png and a Markdown table on stdout.
+"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCENE = os.path.join(ROOT, "configs", "ship_ice_validation.yaml")
+KNOT = 1852.0 / 3600.0     # m/s
+BOW_LENGTH = 29.6          # m, Table 2 (the scene's modules.hull.bow.length)
+START = 0.6                # m, the stem's start before the ice edge (modules.hull.start_position)
+PD_END = 56.0              # m, the scene's PD region end in x
+STEM_MARGIN = 11.0         # m, the scene's margin from the stem's last position to PD_END
+FEM_BEYOND = 44.0          # m, the scene's FEM beyond the PD region in x (to the fixed face)
+HALF_WIDTH = 20.0          # m, the PD region's |y|
+Z0, Z1 = -0.8722, 0.1278   # the sheet's z range
+
+
+def sh(cmd):
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"failed ({r.returncode}): {' '.join(cmd)}\n{r.stderr}")
+    return r.stdout
+
+
+def case_sets(v_kn, dt, window):
+    """--set overrides of the validation scene at v_kn knots."""
+    v = v_kn * KNOT
+    duration = (BOW_LENGTH + START) / v + window
+    steps = math.ceil(duration / dt)
+    stem_end = duration * v - START
+    pd_end = max(PD_END, 2.0 * math.ceil((stem_end + STEM_MARGIN) / 2.0))  # FEM elements are 2 m
+    sets = [f"modules.hull.speed_knots={v_kn:g}", f"time.steps={steps}", f"output.fields={max(1, steps // 10)}"]
+    if pd_end > PD_END:
+        L = pd_end + FEM_BEYOND
+        n = int(round(L / 2.0))
+        sets += [
+            "modules.fem.mesh.boxes=["
+            f"{{origin: [0.0, -60.0, {Z0}], size: [{L:g}, 40.0, 1.0], divisions: [{n}, 20, 1]}}, "
+            f"{{origin: [0.0, 20.0, {Z0}], size: [{L:g}, 40.0, 1.0], divisions: [{n}, 20, 1]}}, "
+            f"{{origin: [{pd_end:g}, -20.0, {Z0}], size: [{FEM_BEYOND:g}, 40.0, 1.0], divisions: [22, 20, 1]}}]",
+            f"modules.fem.interface={{box: {{min: [-0.01, -22.01, -1.0], max: [{pd_end + 2.01:g}, 22.01, 0.2]}}}}",
+            f"modules.pd.regions=[{{min: [0.0, -{HALF_WIDTH:g}, {Z0}], max: [{pd_end:g}, {HALF_WIDTH:g}, {Z1}]}}]",
+            "modules.pd.embedded=["
+            f"{{min: [{pd_end:g}, -21.5, {Z0}], max: [{pd_end + 1.5:g}, 21.5, {Z1}]}}, "
+            f"{{min: [0.0, -21.5, {Z0}], max: [{pd_end:g}, -20.0, {Z1}]}}, "
+            f"{{min: [0.0, 20.0, {Z0}], max: [{pd_end:g}, 21.5, {Z1}]}}]",
+        ]
+    return sets
+
+
+def auto_dt(floe):
+    """The scene's automatic dt, exactly (a one-step run; `floe check` prints it rounded)."""
+    probe = "/tmp/floe-validation-sweep-probe"
+    sh([floe, "run", SCENE, "--out", probe, "--quiet", "--set", "time.steps=1", "--set", "output.fields=0"])
+    with open(os.path.join(probe, "summary.json")) as f:
+        return json.load(f)["dt"]
+
+
+def cmd_run(a):
+    dt = auto_dt(a.floe)
+    os.makedirs(a.out, exist_ok=True)
+    for v in a.speeds:
+        d = os.path.join(a.out, f"v{v:g}")
+        cmd = [a.floe, "run", SCENE, "--out", d, "--quiet", "--checkpoint-every", "20000"]
+        for s in case_sets(v, dt, a.window) + a.set:
+            cmd += ["--set", s]
+        print(" ".join(f"'{c}'" if " " in c else c for c in cmd), flush=True)
+        if a.dry_run:
+            continue
+        sh(cmd)
+        with open(os.path.join(d, "summary.json")) as f:
+            s = json.load(f)
+        print(f"{v:g} kn: steady_ice_resistance_N {s['steady_ice_resistance_N']:.6g}, wall {s['wall_s']:.0f} s",
+              flush=True)
+
+
+def window_means(d, s, width=2.0):
+    with h5py.File(os.path.join(d, "results.h5"), "r") as f:
+        t = f["time"][:]
+        r = -f["hull/ice_force_x_N"][:]
+    t0, t1 = s["steady_window_s"]
+    out = []
+    a = t0
+    while a + width <= t1 + 1e-9:
+        m = (t >= a) & (t < a + width)
+        if m.any():
+            out.append(float(r[m].mean()))
+        a += width
+    return out
+
+
+def lindqvist(floe, v_kn):
+    return json.loads(sh([floe, "lindqvist", SCENE, "--set", f"modules.hull.speed_knots={v_kn:g}"]))
+
+
+def cmd_plot(a):
+    rows = []
+    pairs = {}
+    for ref, run in a.pair or []:
+        with open(os.path.join(ref, "summary.json")) as f:
+            r1 = json.load(f)
+        with open(os.path.join(run, "summary.json")) as f:
+            r2 = json.load(f)
+        v = round(r1["speed_m_per_s"] / KNOT, 6)
+        pairs[v] = (r1["steady_ice_resistance_N"], r2["steady_ice_resistance_N"], os.path.abspath(run))
+    for d in a.dirs:
+        with open(os.path.join(d, "summary.json")) as f:
+            s = json.load(f)
+        if s.get("scene") != "ship_ice_validation":
+            sys.exit(f"{d}: scene {s.get('scene')!r}, not ship_ice_validation")
+        v = round(s["speed_m_per_s"] / KNOT, 6)
+        lq = lindqvist(a.floe, v)
+        cb = lq["lindqvist_crushing_N"] + lq["lindqvist_bending_N"]
+        fn = s["speed_m_per_s"] / math.sqrt(9.81 * lq["ice_thickness_m"])
+        wm = window_means(d, s)
+        R = s["steady_ice_resistance_N"]
+        row = {"dir": os.path.abspath(d), "speed_knots": v, "steady_ice_resistance_N": R,
+               "steady_ice_resistance_std_N": s["steady_ice_resistance_std_N"], "steady_window_s": s["steady_window_s"],
+               "window_means_2s_N": wm, "wall_s": s["wall_s"], "steps": s["steps"], "particles": s.get("particles"),
+               "broken_bonds": s.get("broken_bonds"), "floe_count": s.get("floe_count"),
+               "lindqvist_crushing_bending_N": cb, "lindqvist_crushing_bending_static_N": cb / (1 + 1.4 * fn),
+               "lindqvist_total_N": lq["lindqvist_total_N"], "riska_total_N": lq["riska_total_N"],
+               "error_vs_crushing_bending": R / cb - 1}
+        if v in pairs:
+            p = pairs[v]
+            row["scatter_runs_N"] = [p[0], p[1]]
+            row["scatter_run_dir"] = p[2]
+        rows.append(row)
+    rows.sort(key=lambda r: r["speed_knots"])
+    result = {"rows": rows}
+    if len(rows) >= 2:
+        lo, hi = rows[0], rows[-1]
+        result["ratio_highest_to_lowest_speed"] = hi["steady_ice_resistance_N"] / lo["steady_ice_resistance_N"]
+        result["lindqvist_ratio_crushing_bending"] = hi["lindqvist_crushing_bending_N"] / lo["lindqvist_crushing_bending_N"]
+        result["speeds_compared_knots"] = [lo["speed_knots"], hi["speed_knots"]]
+    os.makedirs(a.out, exist_ok=True)
+    with open(os.path.join(a.out, "validation_speed.json"), "w") as f:
+        json.dump(result, f, indent=1)
+
+    xs = np.linspace(2, 7, 11)
+    curve = [lindqvist(a.floe, v) for v in xs]
+    cb = np.array([c["lindqvist_crushing_N"] + c["lindqvist_bending_N"] for c in curve])
+    fn = xs * KNOT / np.sqrt(9.81 * np.array([c["ice_thickness_m"] for c in curve]))
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    ax.plot(xs, np.array([c["lindqvist_total_N"] for c in curve]) / 1e6, "-", color="C3", label="Lindqvist total")
+    ax.plot(xs, cb / 1e6, "--", color="C3", label="Lindqvist crushing + bending")
+    ax.plot(xs, cb / (1 + 1.4 * fn) / 1e6, ":", color="C3", label="Lindqvist crushing + bending, static")
+    ax.plot(xs, np.array([c["riska_total_N"] for c in curve]) / 1e6, "-.", color="C2", label="Riska et al. (1997)")
+    x = np.array([r["speed_knots"] for r in rows])
+    y = np.array([r["steady_ice_resistance_N"] for r in rows]) / 1e6
+    ax.plot(x, y, "o-", color="C0", label="floe PD-FEM: steady_ice_resistance_N")
+    for r in rows:
+        R = r["steady_ice_resistance_N"] / 1e6
+        if "scatter_runs_N" in r:
+            lo, hi = min(r["scatter_runs_N"]) / 1e6, max(r["scatter_runs_N"]) / 1e6
+            ax.errorbar([r["speed_knots"]], [R], yerr=[[R - lo], [hi - R]], fmt="none", ecolor="C0", capsize=5, lw=2)
+        if r["window_means_2s_N"]:
+            lo, hi = min(r["window_means_2s_N"]) / 1e6, max(r["window_means_2s_N"]) / 1e6
+            ax.errorbar([r["speed_knots"] + 0.06], [R], yerr=[[R - lo], [hi - R]], fmt="none", ecolor="C0",
+                        capsize=3, lw=0.8, alpha=0.6)
+    ax.set_xlabel("speed [kn]")
+    ax.set_ylabel("ice resistance [MN]")
+    ax.set_title("ship_ice_validation (2 layers, dx = 0.5 m, h = 1 m): steady window\n"
+                 "thick bars: two runs (sheet moved 1e-6 m); thin: 2-s window means", fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    png = os.path.join(a.out, "validation_speed.png")
+    fig.savefig(png, dpi=120)
+
+    print("| speed [kn] | steady resistance [MN] | 2-s windows [MN] | Lindqvist c+b [MN] | error | "
+          "Lindqvist total [MN] | Riska [MN] | steps | wall [s] |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        wm = r["window_means_2s_N"]
+        span = f"{min(wm) / 1e6:.2f}-{max(wm) / 1e6:.2f}" if wm else "-"
+        print(f"| {r['speed_knots']:g} | {r['steady_ice_resistance_N'] / 1e6:.3f} | {span} | "
+              f"{r['lindqvist_crushing_bending_N'] / 1e6:.3f} | {100 * r['error_vs_crushing_bending']:+.1f} % | "
+              f"{r['lindqvist_total_N'] / 1e6:.3f} | {r['riska_total_N'] / 1e6:.3f} | {r['steps']} | {r['wall_s']:.0f} |")
+    if "ratio_highest_to_lowest_speed" in result:
+        s = result["speeds_compared_knots"]
+        print(f"\nR({s[1]:g} kn) / R({s[0]:g} kn) = {result['ratio_highest_to_lowest_speed']:.3f}; "
+              f"Lindqvist crushing + bending: {result['lindqvist_ratio_crushing_bending']:.3f}")
+    print(png)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    r = sub.add_parser("run")
+    r.add_argument("--speeds", type=float, nargs="+", required=True)
+    r.add_argument("--out", required=True)
+    r.add_argument("--window", type=float, default=10.3, help="seconds with the whole bow breadth in the ice")
+    r.add_argument("--set", action="append", default=[])
+    r.add_argument("--dry-run", action="store_true", help="print the commands only")
+    p = sub.add_parser("plot")
+    p.add_argument("dirs", nargs="+")
+    p.add_argument("--pair", nargs=2, action="append", metavar=("REF", "RUN"))
+    p.add_argument("--out", required=True)
+    for q in (r, p):
+        q.add_argument("--floe", default=os.path.join(ROOT, "build", "bin", "floe"))
+    a = ap.parse_args()
+    cmd_run(a) if a.cmd == "run" else cmd_plot(a)
+
+
+if __name__ == "__main__":
+    main()
