@@ -6,6 +6,7 @@
 // path into "scene.yaml:LINE: modules.pd.dx: message".
 #pragma once
 
+#include <array>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -102,5 +103,20 @@ class Params {
 
 // Parses YAML text into a node, turning syntax errors into ConfigError ("line L: ...").
 YAML::Node parseYaml(const std::string& text, const std::string& what);
+
+// The scene readers the modules share (floe-pd, the FEM modules): one spelling, one default, one
+// error text per concept.
+//
+// `key: "xz"`: the components named, letters x, y (, z where dim = 3), at least one; absent: all
+// `dim` of them.
+std::array<bool, 3> readComponents(const Params& p, const std::string& key, int dim);
+// An axis-aligned box `{min: [...], max: [...]}`, `dim` numbers each, max not below min; the axes
+// from dim on span everything (-inf, inf).
+struct AxisBox {
+  std::array<double, 3> min{0, 0, 0}, max{0, 0, 0};
+};
+AxisBox readAxisBox(const Params& box, int dim);
+// A vector of exactly `dim` numbers (the axes from dim on are 0).
+std::array<double, 3> readVector(const Params& p, const std::string& key, int dim);
 
 }  // namespace floe

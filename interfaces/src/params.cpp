@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace floe {
@@ -264,6 +265,43 @@ YAML::Node parseYaml(const std::string& text, const std::string& what) {
   } catch (const YAML::ParserException& e) {
     throw ConfigError("", what + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
   }
+}
+
+std::array<bool, 3> readComponents(const Params& p, const std::string& key, int dim) {
+  const std::string letters = dim == 3 ? "x, y, z" : "x, y";
+  const std::string s = p.string(key, dim == 3 ? "xyz" : "xy");
+  if (s.empty()) p.fail(key, "empty: name components, e.g. " + std::string(dim == 3 ? "xyz or z" : "xy or y"));
+  std::array<bool, 3> c{false, false, false};
+  for (char ch : s) {
+    const int d = ch - 'x';
+    if (d < 0 || d >= dim) p.fail(key, "letters " + letters + " only (got '" + s + "')");
+    c[static_cast<std::size_t>(d)] = true;
+  }
+  return c;
+}
+
+AxisBox readAxisBox(const Params& box, int dim) {
+  const auto lo = box.numbers("min", -1);
+  const auto hi = box.numbers("max", -1);
+  if (static_cast<int>(lo.size()) != dim) box.fail("min", "needs " + std::to_string(dim) + " numbers");
+  if (static_cast<int>(hi.size()) != dim) box.fail("max", "needs " + std::to_string(dim) + " numbers");
+  AxisBox b;
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int d = 0; d < 3; ++d) {
+    const auto i = static_cast<std::size_t>(d);
+    b.min[i] = d < dim ? lo[i] : -inf;
+    b.max[i] = d < dim ? hi[i] : inf;
+    if (d < dim && !(b.max[i] >= b.min[i])) box.fail("max", "must not be below min");
+  }
+  return b;
+}
+
+std::array<double, 3> readVector(const Params& p, const std::string& key, int dim) {
+  const auto v = p.numbers(key, -1);
+  if (static_cast<int>(v.size()) != dim) p.fail(key, "needs " + std::to_string(dim) + " numbers");
+  std::array<double, 3> out{0, 0, 0};
+  for (int d = 0; d < dim; ++d) out[static_cast<std::size_t>(d)] = v[static_cast<std::size_t>(d)];
+  return out;
 }
 
 }  // namespace floe

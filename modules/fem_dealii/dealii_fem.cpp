@@ -46,8 +46,7 @@ void DealiiFem::configure(const floe::Params& params) {
     if (!model_.static_analysis) params.fail("damping", "adr is for analysis: static");
   }
   alpha_ = model_.damping == "mass" ? model_.damping_alpha : 0.0;
-  int window = 1;  // floe-fem's guard.window: read and checked; this module checks every step
-  floe::fem::readGuardKeys(params, guard_energy_growth_, window);
+  guard_.read(params);
   params.finish();
 }
 
@@ -61,7 +60,8 @@ void DealiiFem::setup() {
   solver_->stiffnessTimes(u_, fint_);
   strain_ = 0;
   for (std::size_t i = 0; i < n; ++i) strain_ += 0.5 * u_[i] * fint_[i];
-  kinetic_ = work_ = work_abs_ = work_max_ = energy0_ = 0;
+  kinetic_ = 0;
+  guard_.start(0.0);
   residual_ = 1;
   time_ = 0;
   factored_ = false;
@@ -161,7 +161,7 @@ void DealiiFem::initialize(double dt) {
   solver_->massTimes(v_, Mv_);
   double e = 0;
   for (std::size_t i = 0; i < u_.size(); ++i) e += 0.5 * v_[i] * Mv_[i] + 0.5 * u_[i] * fint_[i];
-  energy0_ = e;
+  guard_.setInitialEnergy(e);
 }
 
 void DealiiFem::readData(const std::string& mesh, const std::string& field, std::span<const double> values) {
@@ -231,8 +231,7 @@ void DealiiFem::advanceCentral(const floe::StepInfo& step) {
   for (std::size_t i = 0; i < n; ++i) dw += P_[i] * (unew_[i] - u_[i]);
   kinetic_ = ke;
   strain_ = se;
-  work_ += dw;
-  work_abs_ += std::abs(dw);
+  guard_.addWork(dw);
   std::swap(u_, unew_);
   time_ = t1;
   checkGuards(step);
@@ -282,8 +281,7 @@ void DealiiFem::advance(const floe::StepInfo& step) {
   }
   kinetic_ = ke;
   strain_ = se;
-  work_ += dw;
-  work_abs_ += std::abs(dw);
+  guard_.addWork(dw);
   std::swap(u_, unew_);
   std::swap(Pprev_, P_);
   if (!newmark_) {
@@ -312,7 +310,7 @@ void DealiiFem::power(const std::vector<double>& fint, const std::vector<double>
 void DealiiFem::checkGuards(const floe::StepInfo& step) {
   const double e = kinetic_ + strain_;
   char buf[512];
-  if (!std::isfinite(e) || !std::isfinite(work_)) {
+  if (!std::isfinite(e) || !std::isfinite(guard_.work())) {
     std::size_t bad = 0;
     while (bad + 1 < u_.size() && std::isfinite(u_[bad]) && std::isfinite(v_[bad])) ++bad;
     const auto x = solver_->dofPoint(bad);
@@ -328,8 +326,8 @@ void DealiiFem::checkGuards(const floe::StepInfo& step) {
       [&](std::size_t i) { return solver_->component()[i]; });
   // The largest work put in so far: the coupling force of an explicit partner takes energy out
   // again (W falls) while the PD side still holds it; an instability grows E exponentially anyway.
-  work_max_ = std::max(work_max_, work_);
-  double bound = guard_energy_growth_ * (energy0_ + std::max(work_max_, 0.0)) + 1e-9 * (energy0_ + work_abs_);
+  if (!guard_.due(step.step)) return;
+  double bound = guard_.bound(guard_.workMax(), 1e-9 * (guard_.e0() + guard_.workAbs()));
   if (!(e > bound && e > 0)) return;
   // floe-fem's floor: the kinetic energy one step of the present forces can give before their
   // work is counted, dt^2/2 sum_free f_i^2 / m_i (m_i: the consistent mass's row sum).
@@ -343,8 +341,8 @@ void DealiiFem::checkGuards(const floe::StepInfo& step) {
     std::snprintf(buf, sizeof buf,
                   "fem_dealii: energy balance violated at step %llu (t = %.6g s): kinetic + strain energy %.4g J exceeds "
                   "guard.energy_growth = %g x (initial energy %.4g J + largest work of loads and coupling forces %.4g J)",
-                  static_cast<unsigned long long>(step.step), step.time, e, guard_energy_growth_, energy0_,
-                  std::max(work_max_, 0.0));
+                  static_cast<unsigned long long>(step.step), step.time, e, guard_.energyGrowth(), guard_.e0(),
+                  std::max(guard_.workMax(), 0.0));
     throw std::runtime_error(buf);
   }
 }
@@ -358,7 +356,7 @@ double DealiiFem::tipDeflection() const {
 }
 
 void DealiiFem::scalars(floe::Scalars& out) const {
-  floe::fem::femScalars(out, kinetic_, strain_, work_, residual_, model_.has_probe, tipDeflection());
+  floe::fem::femScalars(out, kinetic_, strain_, guard_.work(), residual_, model_.has_probe, tipDeflection());
 }
 
 void DealiiFem::writeOutput(const floe::OutputRequest& request) {
@@ -426,10 +424,10 @@ void DealiiFem::saveCheckpoint(const std::string& path) const {
   w.flag("started", started_);
   w.scalar("kinetic_energy_J", kinetic_);
   w.scalar("strain_energy_J", strain_);
-  w.scalar("external_work_J", work_);
-  w.scalar("external_work_abs_J", work_abs_);
-  w.scalar("external_work_max_J", work_max_);
-  w.scalar("initial_energy_J", energy0_);
+  w.scalar("external_work_J", guard_.work());
+  w.scalar("external_work_abs_J", guard_.workAbs());
+  w.scalar("external_work_max_J", guard_.workMax());
+  w.scalar("initial_energy_J", guard_.e0());
   w.scalar("relative_residual", residual_);
   w.scalar("time_s", time_);
   w.putText("fields", writer_.snapshot());
@@ -461,10 +459,8 @@ void DealiiFem::restoreCheckpoint(const std::string& path) {
   started_ = r.flag("started");
   kinetic_ = r.scalar("kinetic_energy_J");
   strain_ = r.scalar("strain_energy_J");
-  work_ = r.scalar("external_work_J");
-  work_abs_ = r.scalar("external_work_abs_J");
-  work_max_ = r.scalar("external_work_max_J");
-  energy0_ = r.scalar("initial_energy_J");
+  guard_.restore(r.scalar("initial_energy_J"), r.scalar("external_work_J"), r.scalar("external_work_abs_J"),
+                 r.scalar("external_work_max_J"));
   residual_ = r.scalar("relative_residual");
   time_ = r.scalar("time_s");
   writer_.restore(r.text("fields"));

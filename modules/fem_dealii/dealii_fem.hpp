@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "dealii_solver.hpp"
+#include "floe/energy_guard.hpp"
 #include "floe/fem/model.hpp"
 #include "floe/module.hpp"
 #include "floe/output.hpp"
@@ -79,10 +80,11 @@ class DealiiFem : public floe::Module {
   double alpha_ = 0;
   std::unique_ptr<DealiiSolver> solver_;
   std::vector<double> u_, v_, a_, fcp_, fint_, fext_, rhs_, unew_, P_, Pprev_, Mv_;
-  double kinetic_ = 0, strain_ = 0, work_ = 0, work_abs_ = 0, energy0_ = 0, residual_ = 1, time_ = 0;
-  double work_max_ = 0;          // the largest W_ext so far (the guard's reference)
+  double kinetic_ = 0, strain_ = 0, residual_ = 1, time_ = 0;
   double dt_ = 0;
-  double guard_energy_growth_ = 10.0;
+  // E0, W_ext, sum |dW| and the largest W_ext so far (the bound's reference: checkGuards);
+  // guard.energy_growth default 10, as floe-fem's.
+  floe::EnergyGuard guard_{10.0};
   bool factored_ = false;
   floe::FieldSeriesWriter writer_;
   // The coupling mesh `interface`: Q1 floe's interface nodes and hex8 cells; Q2 every support

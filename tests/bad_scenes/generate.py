@@ -112,7 +112,7 @@ add('pd_dimension_four', rep(PD, "dimension: 2", "dimension: 4"), 'modules.pd.di
 add('pd_poisson_not_pmb', rep(PD, "density: 900,", "density: 900, poissons_ratio: 0.2,"), 'bond-based PMB fixes nu', 'material:')
 add('pd_two_fracture_criteria', rep(PD, "critical_stretch: 0.01}", "critical_stretch: 0.01, fracture_energy: 100}"), 'give one of critical_stretch, fracture_energy, fracture_toughness', 'material:')
 add('pd_horizon_too_large', rep(PD, "horizon_factor: 3", "horizon_factor: 10"), 'modules.pd.horizon_factor: must be [1, 6]', 'horizon_factor:')
-add('pd_region_inverted', rep(PD, "{min: [0, 0], max: [0.01, 0.01]}", "{min: [0.01, 0], max: [0, 0.01]}"), 'modules.pd.regions.0.max: max < min', '{min: [0.01')
+add('pd_region_inverted', rep(PD, "{min: [0, 0], max: [0.01, 0.01]}", "{min: [0.01, 0], max: [0, 0.01]}"), 'modules.pd.regions.0.max: must not be below min', '{min: [0.01')
 add('pd_region_wrong_dimension', rep(PD, "{min: [0, 0], max: [0.01, 0.01]}", "{min: [0, 0, 0], max: [0.01, 0.01, 0.01]}"), 'modules.pd.regions.0.min: needs 2 numbers', '{min: [0, 0, 0]')
 add('pd_region_smaller_than_dx', rep(PD, "{min: [0, 0], max: [0.01, 0.01]}", "{min: [0, 0], max: [0.01, 0.0004]}"), 'modules.pd.regions.0: the box holds no lattice site along y', '{min: [0, 0], max: [0.01, 0.0004]}')
 add('pd_boundary_outside', rep(PD, "{min: [0, 0], max: [0.01, 0.001], type: fixed}", "{min: [0.5, 0.5], max: [0.6, 0.6], type: fixed}"), 'modules.pd.boundary.0: the box does not overlap the particles of any region', '[0.5, 0.5]')

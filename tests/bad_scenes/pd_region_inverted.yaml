@@ -1,4 +1,4 @@
-# expect: modules.pd.regions.0.max: max < min
+# expect: modules.pd.regions.0.max: must not be below min
 # line: 12
 modules:
   pd:

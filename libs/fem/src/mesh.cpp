@@ -76,13 +76,9 @@ Selection parseSelection(const Params& p, bool required) {
     s.face_max = f.substr(1) == "max";
   }
   if (p.has("box")) {
-    Params b = p.child("box");
-    auto lo = b.numbers("min", 3), hi = b.numbers("max", 3);
-    for (int a = 0; a < 3; ++a) {
-      s.box_min[a] = lo[a];
-      s.box_max[a] = hi[a];
-      if (hi[a] < lo[a]) b.fail("max", "must not be below min");
-    }
+    const AxisBox b = readAxisBox(p.child("box"), 3);
+    s.box_min = b.min;
+    s.box_max = b.max;
     s.has_box = true;
   }
   s.all = p.boolean("all", false);

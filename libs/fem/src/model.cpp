@@ -18,18 +18,6 @@ namespace floe::fem {
 
 namespace {
 
-// "xyz", "z", "xz" ... -> component flags; checked against the mesh dimension later.
-std::array<bool, 3> parseComponents(const Params& p, const std::string& key) {
-  const std::string s = p.string(key, "xyz");
-  std::array<bool, 3> c{false, false, false};
-  if (s.empty()) p.fail(key, "must name components, e.g. xyz or z");
-  for (char ch : s) {
-    if (ch < 'x' || ch > 'z') p.fail(key, "must be letters of xyz, got '" + s + "'");
-    c[ch - 'x'] = true;
-  }
-  return c;
-}
-
 std::array<double, 3> vec3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
 Box parseBox(const Params& b) {
@@ -115,14 +103,14 @@ void Model::configure(const Params& p) {
     Fix fx;
     fx.sel = parseSelection(f);
     checkBox(f, fx.sel);
-    fx.comp = parseComponents(f, "components");
+    fx.comp = readComponents(f, "components", 3);  // checked against the mesh dimension later
     fixes_.push_back(fx);
   }
   for (const Params& f : p.list("velocity")) {
     Fix fx;
     fx.sel = parseSelection(f);
     checkBox(f, fx.sel);
-    fx.comp = parseComponents(f, "components");
+    fx.comp = readComponents(f, "components", 3);  // checked against the mesh dimension later
     fx.vel = vec3(f.numbers("value", 3));
     fixes_.push_back(fx);
   }

@@ -71,14 +71,6 @@ void checkDisplacementBound(const std::string& kind, const std::vector<double>& 
   }
 }
 
-void readGuardKeys(const floe::Params& params, double& energy_growth, int& window) {
-  if (!params.has("guard")) return;
-  const Params g = params.child("guard");
-  energy_growth = g.number("energy_growth", energy_growth, Range{1.0, std::numeric_limits<double>::infinity(), false, false});
-  window = static_cast<int>(g.integer("window", window, 1, 1000000));
-  g.finish();
-}
-
 void checkCheckpointDt(const std::string& kind, const std::string& path, double saved_dt, double dt) {
   if (saved_dt == dt) return;
   char buf[256];
@@ -93,7 +85,7 @@ void FemModuleBase::configure(const floe::Params& params) {
   params.accept("exec");
   params.accept("connect");
   model_.configure(params);
-  readGuardKeys(params, guard_energy_growth_, guard_window_);
+  guard_.read(params);
   params.finish();
 }
 
@@ -118,14 +110,14 @@ void FemModuleBase::beginEnergyMonitor(double dt) {
   model_.internalForce(u_.data(), fint_.data());
   double e = 0;
   for (std::size_t i = 0; i < model_.ndof; ++i) e += 0.5 * model_.mass[i] * v_[i] * v_[i] + 0.5 * u_[i] * fint_[i];
-  energy0_ = e;
+  guard_.setInitialEnergy(e);
 }
 
 void FemModuleBase::checkGuards(const floe::StepInfo& step) {
   const double e = kinetic_ + strain_;
   const int dim = model_.dim;
   char buf[768];
-  if (!std::isfinite(e) || !std::isfinite(work_)) {
+  if (!std::isfinite(e) || !std::isfinite(guard_.work())) {
     for (std::size_t i = 0; i < model_.ndof; ++i) {
       if (std::isfinite(u_[i]) && std::isfinite(v_[i])) continue;
       const std::size_t n = i / dim;
@@ -151,7 +143,7 @@ void FemModuleBase::checkGuards(const floe::StepInfo& step) {
     std::snprintf(buf, sizeof buf,
                   "%s: non-finite energy at step %llu (kinetic %g J, strain %g J, work %g J); fastest node %zu at "
                   "(%.6g, %.6g, %.6g) m, v%c = %g; dt above the stable limit, or loads too large?",
-                  kind().c_str(), static_cast<unsigned long long>(step.step), kinetic_, strain_, work_, worst / dim,
+                  kind().c_str(), static_cast<unsigned long long>(step.step), kinetic_, strain_, guard_.work(), worst / dim,
                   x[0], x[1], x[2], char('x' + worst % dim), v_[worst]);
     throw std::runtime_error(buf);
   }
@@ -162,14 +154,13 @@ void FemModuleBase::checkGuards(const floe::StepInfo& step) {
         return std::array<double, 3>{x[0], x[1], x[2]};
       },
       [&](std::size_t i) { return static_cast<int>(i % dim); });
-  if ((step.step + 1) % static_cast<std::uint64_t>(guard_window_) != 0) return;
-  const double w_in = energy0_ + std::max(work_, 0.0);
-  if (!(e > guard_energy_growth_ * w_in)) return;  // the common case: no floor needed
+  if (!guard_.due(step.step)) return;
+  if (!(e > guard_.bound(guard_.work(), 0.0))) return;  // the common case: no floor needed
   double impulse = 0;
   for (std::size_t i = 0; i < model_.ndof; ++i)
     if (!model_.constrained[i]) impulse += fext_[i] * fext_[i] / model_.mass[i];
-  const double floor = 0.5 * step.dt * step.dt * impulse + 1e-9 * (energy0_ + work_abs_);
-  const double bound = guard_energy_growth_ * w_in + floor;
+  const double floor = 0.5 * step.dt * step.dt * impulse + 1e-9 * (guard_.e0() + guard_.workAbs());
+  const double bound = guard_.bound(guard_.work(), floor);
   if (!(e > bound)) return;
   // Name the node holding the most kinetic energy (the largest displacement when at rest).
   std::size_t worst = 0;
@@ -184,8 +175,8 @@ void FemModuleBase::checkGuards(const floe::StepInfo& step) {
                 "guard.energy_growth = %g x (initial energy %.4g J + work of loads and coupling forces %.4g J) + "
                 "%.3g J; node %zu at (%.6g, %.6g, %.6g) m has u%c = %g, v%c = %g; dt %.6g s vs stable dt %.6g s: "
                 "dt above the stable limit, or coupling forces too stiff?",
-                kind().c_str(), static_cast<unsigned long long>(step.step), step.time, e, guard_energy_growth_,
-                energy0_, std::max(work_, 0.0), floor, worst / dim, x[0], x[1], x[2], char('x' + worst % dim), u_[worst],
+                kind().c_str(), static_cast<unsigned long long>(step.step), step.time, e, guard_.energyGrowth(),
+                guard_.e0(), std::max(guard_.work(), 0.0), floor, worst / dim, x[0], x[1], x[2], char('x' + worst % dim), u_[worst],
                 char('x' + worst % dim), v_[worst], step.dt, stableTimeStep());
   throw std::runtime_error(buf);
 }
@@ -202,7 +193,8 @@ void FemModuleBase::setup() {
   model_.internalForce(u_.data(), fint_.data());
   strain_ = 0;
   for (std::size_t i = 0; i < n; ++i) strain_ += 0.5 * u_[i] * fint_[i];
-  kinetic_ = work_ = work_abs_ = energy0_ = 0;
+  kinetic_ = 0;
+  guard_.start(0.0);
   residual_ = 1;
   time_ = 0;
 }
@@ -260,7 +252,7 @@ void FemModuleBase::externalPower(const std::vector<double>& fint, const std::ve
 }
 
 void FemModuleBase::scalars(floe::Scalars& out) const {
-  femScalars(out, kinetic_, strain_, work_, residual_, model_.has_probe, scalarTip());
+  femScalars(out, kinetic_, strain_, guard_.work(), residual_, model_.has_probe, scalarTip());
   extraScalars(out);
 }
 
@@ -322,11 +314,11 @@ void FemModuleBase::saveCheckpoint(const std::string& path) const {
   w.put("fcp", fcp_);
   w.scalar("kinetic_energy_J", kinetic_);
   w.scalar("strain_energy_J", strain_);
-  w.scalar("external_work_J", work_);
+  w.scalar("external_work_J", guard_.work());
   w.scalar("relative_residual", residual_);
   w.scalar("time_s", time_);
-  w.scalar("initial_energy_J", energy0_);
-  w.scalar("external_work_abs_J", work_abs_);
+  w.scalar("initial_energy_J", guard_.e0());
+  w.scalar("external_work_abs_J", guard_.workAbs());
   w.putText("fields", writer_.snapshot());
   saveState(w);
   w.commit();
@@ -366,11 +358,12 @@ void FemModuleBase::restoreCheckpoint(const std::string& path) {
                                          "time_s", "initial_energy_J", "external_work_abs_J", "unused"});
   kinetic_ = energies.scalar("kinetic_energy_J");
   strain_ = energies.scalar("strain_energy_J");
-  work_ = energies.scalar("external_work_J");
+
   residual_ = energies.scalar("relative_residual");
   time_ = energies.scalar("time_s");
-  energy0_ = energies.scalar("initial_energy_J");
-  work_abs_ = energies.scalar("external_work_abs_J");
+  // The largest W so far is not kept: this bound uses W itself.
+  const double work = energies.scalar("external_work_J");
+  guard_.restore(energies.scalar("initial_energy_J"), work, energies.scalar("external_work_abs_J"), work);
   writer_.restore(r.text("fields"));  // resumed at the next writeOutput
   restoreState(r);
 }

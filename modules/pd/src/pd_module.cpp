@@ -15,27 +15,16 @@ namespace floe::pd {
 
 namespace {
 
+// A {min, max} box (floe::readAxisBox: the reader every module shares).
 Box readBox(const floe::Params& p, int dim) {
-  Box b;
-  const auto lo = p.numbers("min", -1);
-  const auto hi = p.numbers("max", -1);
-  if (static_cast<int>(lo.size()) != dim) p.fail("min", "needs " + std::to_string(dim) + " numbers");
-  if (static_cast<int>(hi.size()) != dim) p.fail("max", "needs " + std::to_string(dim) + " numbers");
-  for (int d = 0; d < 3; ++d) {
-    b.lo[d] = d < dim ? lo[d] : -kInf;
-    b.hi[d] = d < dim ? hi[d] : kInf;
-    if (d < dim && !(b.hi[d] >= b.lo[d])) p.fail("max", "max < min");
-  }
-  return b;
+  const floe::AxisBox b = floe::readAxisBox(p, dim);
+  Box box;
+  box.lo = b.min;
+  box.hi = b.max;
+  return box;
 }
 
-std::array<double, 3> readVector(const floe::Params& p, const std::string& key, int dim) {
-  const auto v = p.numbers(key, -1);
-  if (static_cast<int>(v.size()) != dim) p.fail(key, "needs " + std::to_string(dim) + " numbers");
-  std::array<double, 3> out{0, 0, 0};
-  for (int d = 0; d < dim; ++d) out[d] = v[d];
-  return out;
-}
+using floe::readVector;
 
 std::vector<Box> readBoxes(const floe::Params& p, const std::string& key, int dim) {
   std::vector<Box> out;
@@ -46,16 +35,10 @@ std::vector<Box> readBoxes(const floe::Params& p, const std::string& key, int di
   return out;
 }
 
+// `components` as the bit mask of the boundary (floe::readComponents: the shared reader).
 unsigned readComponents(const floe::Params& p, int dim) {
-  const std::string s = p.string("components", dim == 3 ? "xyz" : "xy");
-  unsigned m = 0;
-  for (char ch : s) {
-    const int d = ch == 'x' ? 0 : ch == 'y' ? 1 : ch == 'z' ? 2 : -1;
-    if (d < 0 || d >= dim) p.fail("components", "letters x, y" + std::string(dim == 3 ? ", z" : "") + " only");
-    m |= 1u << d;
-  }
-  if (!m) p.fail("components", "empty");
-  return m;
+  const auto c = floe::readComponents(p, "components", dim);
+  return (c[0] ? 1u : 0u) | (c[1] ? 2u : 0u) | (c[2] ? 4u : 0u);
 }
 
 // Lattice sites of a box along axis d, as Model::build counts them (double: no overflow).
@@ -306,12 +289,7 @@ void PdModule::configure(const floe::Params& params) {
   if (params.has("short_range")) short_range_.options = parseShortRange(params.child("short_range"));
   if ((ship_.water.on || ship_.contact.configured || short_range_.options.on) && cfg_.dimension != 3)
     params.fail(ship_.water.on ? "water" : ship_.contact.configured ? "contact" : "short_range", "needs dimension 3");
-  if (params.has("guard")) {
-    const auto g = params.child("guard");
-    guard_.energy_growth = g.number("energy_growth", guard_.energy_growth, floe::Range{1.0, kInf, true, false});
-    guard_.window = static_cast<int>(g.integer("window", guard_.window, 1, 1000000));
-    g.finish();
-  }
+  guard_.read(params);
   params.finish();
   checkSizes(params, cfg_);
 }
@@ -411,11 +389,10 @@ void PdModule::initialize(double dt) {
   model_.initialize(dt);
   // Energy-balance guard: initial energy, and an absolute floor (the elastic energy of the whole
   // body at a uniform strain of 1e-9, far below anything a run resolves) for a run at rest.
-  guard_.e0 = model_.currentEnergy();
-  guard_.work = guard_.work_abs = 0;
+  guard_.start(model_.currentEnergy());
   {
     std::size_t real = model_.particleCount() - model_.embeddedSites().size();
-    guard_.floor = 0.5 * cfg_.youngs_modulus * 1e-18 * static_cast<double>(real) * model_.particleVolume();
+    guard_floor_ = 0.5 * cfg_.youngs_modulus * 1e-18 * static_cast<double>(real) * model_.particleVolume();
   }
   // Residual: free components of the real (not embedded) particles; load norm ||b V||.
   const auto& sites = model_.particleSites();
@@ -563,16 +540,14 @@ void PdModule::checkGuards(const floe::StepInfo& step) {
                   static_cast<unsigned long long>(step.step), s.kinetic, s.strain, worst, x[0], x[1], x[2], vmax);
     throw std::runtime_error(buf);
   }
-  guard_.work += s.work;
-  guard_.work_abs += std::abs(s.work);
-  if ((step.step + 1) % static_cast<std::uint64_t>(guard_.window) != 0) return;
+  guard_.addWork(s.work);
+  if (!guard_.due(step.step)) return;
   const double E = s.kinetic_mass + (with_strain ? s.strain : 0.0);
   // Leapfrog: K and U at t_n, the work up to t_n. ADR reports K at t_{n+1/2}: the work up to
   // t_{n+1/2} (+ the f^n half of the coming interval).
-  const double work = guard_.work + (cfg_.adr ? model_.pendingWork() : 0.0);
-  const double supplied = guard_.e0 + std::max(work, 0.0);
-  const double floor = GuardOptions::work_floor * guard_.work_abs + s.impulse + guard_.floor;
-  const double bound = guard_.energy_growth * supplied + floor;
+  const double work = guard_.work() + (cfg_.adr ? model_.pendingWork() : 0.0);
+  const double floor = kWorkFloor * guard_.workAbs() + s.impulse + guard_floor_;
+  const double bound = guard_.bound(work, floor);
   if (!(E > bound)) return;
   double vmax = 0;
   const std::size_t worst = fastest(vmax);
@@ -592,8 +567,8 @@ void PdModule::checkGuards(const floe::StepInfo& step) {
                 with_strain ? "kinetic + elastic energy"
                             : (cfg_.energy ? "kinetic energy (strain energy not computed this step)"
                                            : "kinetic energy (energy: false)"),
-                E, guard_.energy_growth,
-                guard_.e0, std::max(work, 0.0), floor, worst,
+                E, guard_.energyGrowth(),
+                guard_.e0(), std::max(work, 0.0), floor, worst,
                 x[0], x[1], x[2], vmax, step.dt, stable_dt_, hint.c_str());
   throw std::runtime_error(buf);
 }
@@ -714,10 +689,10 @@ void PdModule::saveCheckpoint(const std::string& path) const {
   flow_.saveState(w);
   w.scalar("module_dt_s", dt_);
   w.integer("module_steps", static_cast<std::int64_t>(steps_));
-  w.scalar("guard_e0_J", guard_.e0);
-  w.scalar("guard_work_J", guard_.work);
-  w.scalar("guard_work_abs_J", guard_.work_abs);
-  w.scalar("guard_floor_J", guard_.floor);
+  w.scalar("guard_e0_J", guard_.e0());
+  w.scalar("guard_work_J", guard_.work());
+  w.scalar("guard_work_abs_J", guard_.workAbs());
+  w.scalar("guard_floor_J", guard_floor_);
   w.putText("fields", writer_.snapshot());
   w.commit();
 }
@@ -735,10 +710,10 @@ void PdModule::restoreCheckpoint(const std::string& path) {
                                                           "guard_work_abs_J", "guard_floor_J"});
   if (state.scalar("module_dt_s") != dt_) throw std::runtime_error("pd: checkpoint " + path + " was written with another dt");
   steps_ = static_cast<std::uint64_t>(state.integer("module_steps"));
-  guard_.e0 = state.scalar("guard_e0_J");
-  guard_.work = state.scalar("guard_work_J");
-  guard_.work_abs = state.scalar("guard_work_abs_J");
-  guard_.floor = state.scalar("guard_floor_J");
+  // The largest W so far is not kept: floe-pd's bound uses W itself.
+  const double work = state.scalar("guard_work_J");
+  guard_.restore(state.scalar("guard_e0_J"), work, state.scalar("guard_work_abs_J"), work);
+  guard_floor_ = state.scalar("guard_floor_J");
   writer_.restore(r.text("fields"));  // resumed at the next writeOutput
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "floe/energy_guard.hpp"
 #include "floe/module.hpp"
 #include "floe/output.hpp"
 #include "floe/params.hpp"
@@ -25,17 +26,6 @@ struct CrackTipOptions {
   double threshold = 0.35;  // damage threshold
 };
 
-// Stability guards (scene keys guard.energy_growth, guard.window; docs/pd.md). Energy balance:
-// the run stops when the kinetic + elastic energy exceeds
-//   energy_growth x (E0 + max(W, 0)) + work_floor x W_abs + floor
-// (E0: energy after initialize; W: work of every non-bond force on the particles so far; W_abs:
-// the sum of |W| per step), checked every `window` steps.
-struct GuardOptions {
-  double energy_growth = 2.0;
-  int window = 1;
-  static constexpr double work_floor = 0.05;
-  double e0 = 0, work = 0, work_abs = 0, floor = 0;  // state (checkpointed)
-};
 
 // Probe (coupled beam): mean displacement component of the particles in a box, optionally
 // extrapolated linearly along x to a face (from the box and the same box one dx inward).
@@ -81,7 +71,12 @@ class PdModule : public floe::Module {
   double load_norm_ = 0;                                  // ||b V|| over the particles
   double probeValue() const;
   int threads_ = 0;
-  GuardOptions guard_;
+  // Stability guards (scene keys guard.energy_growth, default 2, and guard.window; docs/pd.md):
+  // floe::EnergyGuard with E = K + U, W the work of every non-bond force on the particles, and
+  // the floor kWorkFloor x sum |dW| + this step's impulse + guard_floor_ (checkGuards).
+  floe::EnergyGuard guard_{2.0};
+  static constexpr double kWorkFloor = 0.05;
+  double guard_floor_ = 0;  // 1/2 E (1e-9)^2 V_body: a run at rest (checkpointed)
   double stable_dt_ = 0;
   void checkGuards(const floe::StepInfo& step);
   void setExternalForces();  // Model::external_forces: short-range, then water and hull contact

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "floe/energy_guard.hpp"
 #include "floe/checkpoint.hpp"
 #include "floe/fem/model.hpp"
 #include "floe/module.hpp"
@@ -28,9 +29,6 @@ void externalPower(const std::vector<double>& fint, const std::vector<double>& f
                    const std::vector<std::uint8_t>& constrained, std::vector<double>& P);
 void femScalars(floe::Scalars& out, double kinetic, double strain, double work, double residual, bool has_probe,
                 double tip);
-// The `guard` section every FEM module reads (energy_growth >= 1, window in 1 .. 1e6); absent keys
-// keep the values passed in.
-void readGuardKeys(const floe::Params& params, double& energy_growth, int& window);
 // The field files' cell topology of an element type.
 inline floe::Topology fieldTopology(ElementType t) {
   return t == ElementType::Hex8 ? floe::Topology::Hexahedron : floe::Topology::Quadrilateral;
@@ -67,8 +65,8 @@ class FemModuleBase : public floe::Module {
   const std::vector<double>& displacement() const { return u_; }
   double kineticEnergy() const { return kinetic_; }
   double strainEnergy() const { return strain_; }
-  double externalWork() const { return work_; }
-  double initialEnergy() const { return energy0_; }
+  double externalWork() const { return guard_.work(); }
+  double initialEnergy() const { return guard_.e0(); }
   double relativeResidual() const { return residual_; }
   double tipDeflection() const { return model_.has_probe ? model_.probeCentre(u_.data()) : 0.0; }
 
@@ -84,11 +82,8 @@ class FemModuleBase : public floe::Module {
   // Trapezoidal external work increment; P = f_ext + f_cp on free dofs, K u on constrained ones.
   void externalPower(const std::vector<double>& fint, const std::vector<double>& fext,
                      std::vector<double>& P) const;
-  // Adds one step's work of the non-internal forces to W_ext (work_).
-  void addWork(double dw) {
-    work_ += dw;
-    work_abs_ += dw < 0 ? -dw : dw;
-  }
+  // Adds one step's work of the non-internal forces to W_ext (the guard's account).
+  void addWork(double dw) { guard_.addWork(dw); }
   // Module-specific checkpoint state (after the common arrays).
   virtual void saveState(floe::CheckpointWriter& w) const = 0;
   virtual void restoreState(const floe::CheckpointReader& r) = 0;
@@ -97,17 +92,17 @@ class FemModuleBase : public floe::Module {
   // beginEnergyMonitor(dt): at the end of initialize(), with u_ and v_ at t = 0 (E0).
   void beginEnergyMonitor(double dt);
   void checkGuards(const floe::StepInfo& step);
-  double guard_energy_growth_ = 10.0;
-  int guard_window_ = 1;   // check every step: O(1) unless the bound is exceeded
-  double energy0_ = 0;     // E_kin + E_elastic at t = 0
-  double work_abs_ = 0;    // sum over steps of |dW|: scale of the round-off in W_ext
+  // E0 = E_kin + E_elastic at t = 0, W_ext and sum |dW| (the scale of W_ext's round-off);
+  // guard.energy_growth default 10 (beginEnergyMonitor says why), guard.window default 1 (the
+  // check is O(1) unless the bound is exceeded).
+  floe::EnergyGuard guard_{10.0};
   double dt_init_ = 0;     // dt of initialize()
 
   Model model_;
   std::vector<double> u_, v_;       // displacement, velocity (all dofs)
   std::vector<double> fcp_;         // coupling force read on the interface (all dofs)
   std::vector<double> fint_, fext_;  // work arrays: K u, f_ext + f_cp
-  double kinetic_ = 0, strain_ = 0, work_ = 0, residual_ = 1;
+  double kinetic_ = 0, strain_ = 0, residual_ = 1;
   double time_ = 0;                 // time of u_ (t_{n+1} after advance(n))
   floe::FieldSeriesWriter writer_;
 };
