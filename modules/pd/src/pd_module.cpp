@@ -487,7 +487,7 @@ void PdModule::advance(const floe::StepInfo& step) {
 // energy when computed); only then are the particles scanned for the first bad one.
 // Energy balance: bond breaking and ADR damping only dissipate, so a stable run never holds
 // more than E0 + W (initial energy + work of the non-bond forces, StepSums::work); the run stops
-// when E = K + U exceeds guard.energy_growth x (E0 + max(W, 0)) + work_floor x W_abs + floor.
+// when E = K + U exceeds guard.energy_growth x (E0 + max(W, 0)) + kWorkFloor x W_abs + floor.
 // U is the strain energy where it is computed: `energy: true` on the steps whose scalars are
 // recorded (output.interval; every step with --record or time.stop_when). Elsewhere, and with
 // `energy: false`, the bound is checked on K alone (K <= E: the same bound holds, and an
