@@ -89,27 +89,29 @@ void ShortRange::rebuild(const Model& m) {
   const double fr = options.reference_fraction, dmax = options.distance_factor * dx_, skin = skin_;
   const double *bx = u_build_[0].data(), *by = u_build_[1].data(), *bz = u_build_[2].data();
   const double *rx = ref_[0].data(), *ry = ref_[1].data(), *rz = ref_[2].data();
-  // Visits the listed neighbours of particle k (27 cells): emit(j, d_ij).
+  // Visits the listed neighbours of particle k (27 cells): emit(j, d_ij). The three cells
+  // (a, b, ck - 1 .. ck + 1) of a column are consecutive keys (k is the key's lowest field), so
+  // one binary search per column finds them: 9 searches instead of 27.
   auto scan = [&](std::size_t k, auto&& emit) {
     const std::uint64_t key = keys_[k];
     const std::int64_t ci = static_cast<std::int64_t>(key >> 42), cj = static_cast<std::int64_t>((key >> 21) & kCellMax),
                        ck = static_cast<std::int64_t>(key & kCellMax);
+    const std::int64_t c_lo = std::max<std::int64_t>(ck - 1, 0), c_hi = std::min(ck + 1, kCellMax);
     for (std::int64_t a = ci - 1; a <= ci + 1; ++a)
-      for (std::int64_t b = cj - 1; b <= cj + 1; ++b)
-        for (std::int64_t c = ck - 1; c <= ck + 1; ++c) {
-          if (a < 0 || b < 0 || c < 0 || a > kCellMax || b > kCellMax || c > kCellMax) continue;
-          const std::uint64_t q = cellKey(a, b, c);
-          auto lo = std::lower_bound(sorted.begin(), sorted.end(), q);
-          for (auto it = lo; it != sorted.end() && *it == q; ++it) {
-            const std::uint32_t j = order_[static_cast<std::size_t>(it - sorted.begin())];
-            if (j == k) continue;
-            const double xx = rx[k] - rx[j], xy = ry[k] - ry[j], xz = rz[k] - rz[j];
-            const double ex = xx + (bx[k] - bx[j]), ey = xy + (by[k] - by[j]), ez = xz + (bz[k] - bz[j]);
-            const double dij = std::min(fr * std::sqrt(xx * xx + xy * xy + xz * xz), dmax);
-            const double lim = dij + skin;
-            if (ex * ex + ey * ey + ez * ez < lim * lim) emit(j, dij);
-          }
+      for (std::int64_t b = cj - 1; b <= cj + 1; ++b) {
+        if (a < 0 || b < 0 || a > kCellMax || b > kCellMax) continue;
+        const std::uint64_t q_lo = cellKey(a, b, c_lo), q_hi = cellKey(a, b, c_hi);
+        auto lo = std::lower_bound(sorted.begin(), sorted.end(), q_lo);
+        for (auto it = lo; it != sorted.end() && *it <= q_hi; ++it) {
+          const std::uint32_t j = order_[static_cast<std::size_t>(it - sorted.begin())];
+          if (j == k) continue;
+          const double xx = rx[k] - rx[j], xy = ry[k] - ry[j], xz = rz[k] - rz[j];
+          const double ex = xx + (bx[k] - bx[j]), ey = xy + (by[k] - by[j]), ez = xz + (bz[k] - bz[j]);
+          const double dij = std::min(fr * std::sqrt(xx * xx + xy * xy + xz * xz), dmax);
+          const double lim = dij + skin;
+          if (ex * ex + ey * ey + ez * ez < lim * lim) emit(j, dij);
         }
+      }
   };
   start_.assign(n + 1, 0);
 #pragma omp parallel for schedule(dynamic, 256)
