@@ -24,13 +24,11 @@ class EnergyGuard {
   // off), window in 1 .. 1e6 (the check every `window` steps). Absent keys keep the defaults.
   void read(const Params& module_params);
 
-  // E0, at t = 0; clears the work account.
+  // E0, at t = 0 (the module's initialize); clears the work account.
   void start(double e0) {
     e0_ = e0;
     work_ = work_abs_ = work_max_ = 0;
   }
-  // E0 alone, the work account kept (a module that sets up its state before measuring E0).
-  void setInitialEnergy(double e0) { e0_ = e0; }
   // One step's work of the forces that are not internal [J].
   void addWork(double dw) {
     work_ += dw;

@@ -60,8 +60,7 @@ void DealiiFem::setup() {
   solver_->stiffnessTimes(u_, fint_);
   strain_ = 0;
   for (std::size_t i = 0; i < n; ++i) strain_ += 0.5 * u_[i] * fint_[i];
-  kinetic_ = 0;
-  guard_.start(0.0);
+  kinetic_ = 0;  // the guard's E0 and work: initialize
   residual_ = 1;
   time_ = 0;
   factored_ = false;
@@ -161,7 +160,7 @@ void DealiiFem::initialize(double dt) {
   solver_->massTimes(v_, Mv_);
   double e = 0;
   for (std::size_t i = 0; i < u_.size(); ++i) e += 0.5 * v_[i] * Mv_[i] + 0.5 * u_[i] * fint_[i];
-  guard_.setInitialEnergy(e);
+  guard_.start(e);
 }
 
 void DealiiFem::readData(const std::string& mesh, const std::string& field, std::span<const double> values) {

@@ -110,7 +110,7 @@ void FemModuleBase::beginEnergyMonitor(double dt) {
   model_.internalForce(u_.data(), fint_.data());
   double e = 0;
   for (std::size_t i = 0; i < model_.ndof; ++i) e += 0.5 * model_.mass[i] * v_[i] * v_[i] + 0.5 * u_[i] * fint_[i];
-  guard_.setInitialEnergy(e);
+  guard_.start(e);
 }
 
 void FemModuleBase::checkGuards(const floe::StepInfo& step) {
@@ -193,8 +193,7 @@ void FemModuleBase::setup() {
   model_.internalForce(u_.data(), fint_.data());
   strain_ = 0;
   for (std::size_t i = 0; i < n; ++i) strain_ += 0.5 * u_[i] * fint_[i];
-  kinetic_ = 0;
-  guard_.start(0.0);
+  kinetic_ = 0;  // the guard's E0 and work: beginEnergyMonitor, at initialize
   residual_ = 1;
   time_ = 0;
 }

@@ -145,9 +145,7 @@ TEST_CASE("EnergyGuard: keys, work account and bound", "[params][guard]") {
   CHECK(w.workMax() == 3.0);
   CHECK(w.bound(w.work(), 0.5) == 2.0 * (10.0 + 2.0) + 0.5);
   CHECK(w.bound(-7.0, 0.0) == 2.0 * 10.0);  // negative work supplies nothing
-  w.setInitialEnergy(1.0);                  // E0 alone: the account is kept
-  CHECK(w.work() == 2.0);
-  w.start(1.0);
+  w.start(1.0);  // a new E0 clears the account
   CHECK(w.work() == 0.0);
   CHECK(w.workMax() == 0.0);
 }
