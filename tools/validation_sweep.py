@@ -32,6 +32,7 @@ import math
 import os
 import subprocess
 import sys
+import tempfile
 
 import h5py
 import numpy as np
@@ -86,10 +87,11 @@ def case_sets(v_kn, dt, window):
 
 def auto_dt(floe):
     """The scene's automatic dt, exactly (a one-step run; `floe check` prints it rounded)."""
-    probe = "/tmp/floe-validation-sweep-probe"
-    sh([floe, "run", SCENE, "--out", probe, "--quiet", "--set", "time.steps=1", "--set", "output.fields=0"])
-    with open(os.path.join(probe, "summary.json")) as f:
-        return json.load(f)["dt"]
+    with tempfile.TemporaryDirectory(prefix="floe-validation-sweep-") as tmp:
+        probe = os.path.join(tmp, "probe")
+        sh([floe, "run", SCENE, "--out", probe, "--quiet", "--set", "time.steps=1", "--set", "output.fields=0"])
+        with open(os.path.join(probe, "summary.json")) as f:
+            return json.load(f)["dt"]
 
 
 def cmd_run(a):
