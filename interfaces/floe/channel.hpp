@@ -61,6 +61,7 @@ struct OutBlock {
 
 struct InMessage {
   std::string peer;  // routing id (ROUTER side only)
+  std::string user_id;  // HELLO over CURVE: the ZAP handler's name for the peer's key, else ""
   wire::Header header;
   std::vector<zmq::message_t> frames;  // data frames, one per header block
   // Block i as doubles. ZeroMQ may hand over frames at any byte offset: a misaligned frame

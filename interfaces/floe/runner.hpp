@@ -7,6 +7,7 @@
 //   --connect ENDPOINT   orchestrator endpoint (ipc://... or tcp://HOST:PORT); required to run
 //   --name NAME          instance name in the scene (default: the module's kind)
 //   --scene NAME         the scene it is started for: an orchestrator running another refuses it
+//   --keys DIR           CURVE: DIR/floe.key and DIR/<name or module>.key_secret (floe/curve.hpp)
 //   --describe           print the module's description as JSON and exit 0
 //   --check FILE         validate a YAML file holding this module's section, exit 0 / 1
 //   --help

@@ -124,6 +124,10 @@ std::optional<InMessage> receiveMessage(zmq::socket_t& socket, bool routed, int 
     if (!routed) throw;
     throw PeerWireError(msg.peer, e.what());
   }
+  if (msg.header.type == static_cast<std::uint16_t>(wire::Type::Hello)) {
+    const char* user = zmq_msg_gets(parts[first].handle(), "User-Id");
+    if (user) msg.user_id = user;
+  }
   for (std::size_t i = first + 1; i < parts.size(); ++i) msg.frames.push_back(std::move(parts[i]));
   return msg;
 }

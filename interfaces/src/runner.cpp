@@ -5,6 +5,8 @@
 
 #include <csignal>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -14,6 +16,7 @@
 
 #include "floe/cells.hpp"
 #include "floe/channel.hpp"
+#include "floe/curve.hpp"
 #include "floe/wire.hpp"
 
 namespace floe {
@@ -33,8 +36,8 @@ struct WrittenField {
 
 class Runner {
  public:
-  Runner(Module& m, std::string name, std::string scene, bool supervised)
-      : module_(m), name_(std::move(name)), scene_(std::move(scene)), supervised_(supervised) {}
+  Runner(Module& m, std::string name, std::string scene, bool supervised, std::string keys)
+      : module_(m), name_(std::move(name)), scene_(std::move(scene)), supervised_(supervised), keys_(std::move(keys)) {}
 
   int serve(const std::string& endpoint) {
     tuneAllocator();
@@ -43,6 +46,30 @@ class Runner {
     zmq::socket_t sock(ctx, zmq::socket_type::dealer);
     sock.set(zmq::sockopt::routing_id, name_);
     sock.set(zmq::sockopt::linger, 2000);
+    std::string key_file;
+    if (!keys_.empty()) {
+      // CURVE: floe's public key (the module talks to that floe only) and the module's own pair,
+      // its instance's if the directory has one, else the shared `module` pair.
+      std::string own = std::filesystem::exists(std::filesystem::path(keys_) / (name_ + ".key_secret"))
+                            ? name_
+                            : curve::kSharedModuleName;
+      key_file = keys_ + "/" + own + ".key";
+      curve::KeyPair server = curve::readPublic(keys_, curve::kServerName);
+      curve::KeyPair mine = curve::readSecret(keys_, own);
+      sock.set(zmq::sockopt::curve_serverkey, server.public_key);
+      sock.set(zmq::sockopt::curve_publickey, mine.public_key);
+      sock.set(zmq::sockopt::curve_secretkey, mine.secret_key);
+    }
+    // Until the orchestrator answers HELLO, a failed handshake (a refused key, encryption on
+    // one end only) ends the module with a message instead of endless silent reconnects.
+    const char* monitor_ep = "inproc://floe-module-monitor";
+    if (zmq_socket_monitor(sock.handle(), monitor_ep,
+                           ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL | ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL |
+                               ZMQ_EVENT_HANDSHAKE_FAILED_AUTH) != 0)
+      throw zmq::error_t();
+    zmq::socket_t monitor(ctx, zmq::socket_type::pair);
+    monitor.set(zmq::sockopt::linger, 0);
+    monitor.connect(monitor_ep);
     sock.connect(endpoint);
     socket_ = &sock;
 
@@ -52,14 +79,30 @@ class Runner {
     hello.text = description_.kind + "\n" + scene_;  // the orchestrator refuses another scene
     send(hello);
 
+    int closed_in_handshake = 0;
     while (true) {
       std::optional<InMessage> msg;
       try {
-        msg = receiveMessage(sock, false, 1000);
+        msg = receiveMessage(sock, false, accepted_ ? 1000 : 100);
       } catch (const wire::WireError& e) {
         return fail(e.what(), "");
       }
+      if (!accepted_ && !msg) {
+        std::string why = handshakeFailure(monitor, endpoint, key_file, closed_in_handshake);
+        if (!why.empty()) return failUnconnected(why);
+        continue;
+      }
       if (!msg) continue;
+      if (!accepted_) {
+        accepted_ = true;
+        zmq_socket_monitor(sock.handle(), nullptr, 0);
+        monitor.close();
+        if (msg->header.type == static_cast<std::uint16_t>(Type::Error)) {  // HELLO refused
+          if (supervised_) return 1;  // the orchestrator says why
+          std::string text = msg->header.text.rfind("refused: ", 0) == 0 ? msg->header.text.substr(9) : msg->header.text;
+          return failUnconnected("floe at " + endpoint + " refused this module: " + text);
+        }
+      }
       try {
         if (!handle(*msg)) return 0;
       } catch (const ConfigError& e) {
@@ -76,6 +119,45 @@ class Runner {
   void reply(Type t, Header h = {}, std::span<OutBlock> blocks = {}) {
     h.type = wire::replyOf(t);
     send(h, blocks);
+  }
+
+  // The monitor's handshake failures so far, in words ("" while none is final). A connection
+  // closed in the handshake without detail is final after 10 (about 1 s of reconnects).
+  std::string handshakeFailure(zmq::socket_t& monitor, const std::string& endpoint, const std::string& key_file,
+                               int& closed) {
+    while (true) {
+      zmq::message_t head, where;
+      if (!monitor.recv(head, zmq::recv_flags::dontwait)) return "";
+      (void)monitor.recv(where, zmq::recv_flags::none);
+      if (head.size() < 6) continue;
+      std::uint16_t event;
+      std::uint32_t value;
+      std::memcpy(&event, head.data(), 2);
+      std::memcpy(&value, static_cast<const char*>(head.data()) + 2, 4);
+      std::string at = "floe at " + endpoint;
+      if (event == ZMQ_EVENT_HANDSHAKE_FAILED_AUTH)
+        return at + " refused this module's key (" + key_file +
+               " is not one of the module keys in the scene's keys: directory)";
+      if (event == ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL && value == ZMQ_PROTOCOL_ERROR_ZMTP_MECHANISM_MISMATCH)
+        return keys_.empty() ? at + " requires CURVE keys: start the module with --keys DIR (the scene's keys: "
+                                    "directory, or a copy of it without floe.key_secret)"
+                             : at + " uses no keys (the scene names no keys: for this module): start it without --keys";
+      if (event == ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL)
+        return at + ": " + curve::handshakeFailure(event, static_cast<int>(value));
+      // Which end detects a mismatch first is a race: a plain module may only ever see the
+      // connection closed, and so may a module holding another floe's public key.
+      if (++closed >= 10)
+        return at + " closed the connection in the handshake " + std::to_string(closed) + " times: " +
+               (keys_.empty() ? "it requires CURVE keys: start the module with --keys DIR"
+                              : keys_ + "/floe.key is not that floe's public key (keys from another `floe keys`?), "
+                                        "or that floe uses no keys for this module");
+    }
+  }
+
+  // A failure before the orchestrator ever answered: said here, whoever started the module.
+  int failUnconnected(const std::string& message) {
+    std::fprintf(stderr, "%s (%s): error: %s\n", name_.c_str(), description_.kind.c_str(), message.c_str());
+    return 1;
   }
 
   int fail(const std::string& message, const std::string& key) {
@@ -268,6 +350,8 @@ class Runner {
   std::string name_;
   std::string scene_;
   bool supervised_ = false;
+  std::string keys_;       // --keys DIR: CURVE (floe/curve.hpp)
+  bool accepted_ = false;  // the orchestrator answered (anything): the handshake is done
   Description description_;
   zmq::socket_t* socket_ = nullptr;
   std::string scratch_;
@@ -309,6 +393,7 @@ int runModuleMain(Module& module, int argc, char** argv) {
       "prefix", "key path of that section in the scene, for messages", cxxopts::value<std::string>())(
       "scene", "the scene this module is started for (refused by an orchestrator running another)",
       cxxopts::value<std::string>())(
+      "keys", "CURVE key directory (floe keys DIR): floe.key and this module's pair", cxxopts::value<std::string>())(
       "supervised", "started by the orchestrator: errors are reported through it only")("h,help",
                                                                                                     "show help");
   cxxopts::ParseResult args;
@@ -347,7 +432,7 @@ int runModuleMain(Module& module, int argc, char** argv) {
   }
   std::string name = args.count("name") ? args["name"].as<std::string>() : module.describe().kind;
   Runner runner(module, name, args.count("scene") ? args["scene"].as<std::string>() : "",
-                args.count("supervised") > 0);
+                args.count("supervised") > 0, args.count("keys") ? args["keys"].as<std::string>() : "");
   try {
     return runner.serve(args["connect"].as<std::string>());
   } catch (const std::exception& e) {

@@ -79,22 +79,50 @@ void Links::launch(const std::string& only) {
   ipc_dir_ = tmpl;
   std::string endpoint = "ipc://" + ipc_dir_ + "/orchestrator";
   router_.bind(endpoint);
+  // Keyed endpoints (CURVE): the ZAP handler admits their directories' module keys; it is
+  // running before the first of them is bound.
+  for (const ModuleSpec& m : scene_.modules) {
+    if ((!only.empty() && m.name != only) || m.keys.empty()) continue;
+    if (!gate_) gate_ = std::make_unique<CurveGate>(ctx_);
+    try {
+      gate_->admit(m.connect, curve::admittedKeys(m.keys));
+    } catch (const std::exception& e) {
+      throw RunError(file_.error(m.path + ".keys", e.what()));
+    }
+  }
+  if (gate_) gate_->start(router_);
+  // The endpoints of modules started by hand: the plain ones first, then the keyed ones (a
+  // bind takes the socket's options as they are: CURVE, floe's secret key, the ZAP domain).
   std::set<std::string> bound;
+  for (bool keyed : {false, true})
+    for (const ModuleSpec& m : scene_.modules) {
+      if ((!only.empty() && m.name != only) || m.connect.empty() || m.keys.empty() == keyed ||
+          bound.count(m.connect))
+        continue;
+      if (keyed) {
+        try {
+          router_.set(zmq::sockopt::curve_server, true);
+          router_.set(zmq::sockopt::curve_secretkey, curve::readSecret(m.keys, curve::kServerName).secret_key);
+          router_.set(zmq::sockopt::zap_domain, m.connect);
+        } catch (const std::exception& e) {
+          throw RunError(file_.error(m.path + ".keys", e.what()));
+        }
+      }
+      try {
+        router_.bind(m.connect);
+      } catch (const zmq::error_t& e) {
+        throw RunError(file_.error(m.path + ".connect", "cannot listen on " + m.connect + ": " + e.what()));
+      }
+      bound.insert(m.connect);
+    }
   for (const ModuleSpec& m : scene_.modules) {
     if (!only.empty() && m.name != only) continue;
     auto l = std::make_unique<Link>();
     l->spec = m;
     if (!m.connect.empty()) {
-      if (!bound.count(m.connect)) {
-        try {
-          router_.bind(m.connect);
-        } catch (const zmq::error_t& e) {
-          throw RunError(file_.error(m.path + ".connect", "cannot listen on " + m.connect + ": " + e.what()));
-        }
-        bound.insert(m.connect);
-      }
-      std::fprintf(stderr, "floe: waiting for module '%s': start it with  %s --connect %s --name %s\n",
-                   m.name.c_str(), m.exec.c_str(), m.connect.c_str(), m.name.c_str());
+      std::fprintf(stderr, "floe: waiting for module '%s': start it with  %s --connect %s --name %s%s\n",
+                   m.name.c_str(), m.exec.c_str(), m.connect.c_str(), m.name.c_str(),
+                   m.keys.empty() ? "" : (" --keys " + m.keys).c_str());
     } else {
       std::string searched;
       l->exe = findExecutable(m.exec, &searched);
@@ -117,6 +145,21 @@ void Links::answerHello(Link& l, const InMessage& msg) {
     send(l, refuse, {});
     throw RunError(l.label() + " was refused at HELLO: it was started for scene '" + for_scene +
                    "', this run is scene '" + scene_.name + "'");
+  }
+  if (!l.spec.keys.empty()) {
+    // The ZAP handler named the key the module presented: the shared `module` key, or its own.
+    std::string why;
+    if (msg.user_id.empty())
+      why = "it connected without a CURVE key (not on " + l.spec.connect + ")";
+    else if (msg.user_id != curve::kSharedModuleName && msg.user_id != l.spec.name)
+      why = "it presented the key of module '" + msg.user_id + "' (" + l.spec.keys + "/" + msg.user_id + ".key)";
+    if (!why.empty()) {
+      Header refuse;
+      refuse.type = static_cast<std::uint16_t>(Type::Error);
+      refuse.text = "refused: " + why;
+      send(l, refuse, {});
+      throw RunError(l.label() + " was refused at HELLO: " + why);
+    }
   }
   l.connected = true;
   Header h;
@@ -158,7 +201,11 @@ void Links::handshake() {
       if (!st.empty()) moduleFailed(*l, st + " before it connected");
       double waited = std::chrono::duration<double>(Clock::now() - start).count();
       double limit = l->spec.connect.empty() ? 30.0 : scene_.setup_timeout_s;
-      if (waited > limit) moduleFailed(*l, "did not connect within " + fmtTime(limit) + " s");
+      if (waited > limit) {
+        std::string refusal = gate_ ? gate_->lastRefusal() : "";
+        moduleFailed(*l, "did not connect within " + fmtTime(limit) + " s" +
+                             (refusal.empty() ? "" : " (floe refused " + refusal + ")"));
+      }
     }
   }
 }

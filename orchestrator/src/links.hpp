@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "curve_gate.hpp"
 #include "floe/channel.hpp"
 #include "floe/module.hpp"
 #include "mapping.hpp"
@@ -129,6 +130,7 @@ class Links {
   const RunPosition& pos_;
   zmq::context_t ctx_;
   zmq::socket_t router_;
+  std::unique_ptr<CurveGate> gate_;  // keyed endpoints only; joined before router_ closes
   std::string ipc_dir_;
   List links_;
   bool torn_down_ = false;

@@ -6,6 +6,7 @@
 //                                                   mappings; no time step (exit 0 valid, 1 invalid)
 //   floe modules                                    the module executables found, and what each declares
 //   floe floes DIR [--step N | --all]               the floes of a run's PD ice (floes.json, floes.png)
+//   floe keys DIR [--names NAME,...]                CURVE keys for modules on other hosts (keys_cmd.hpp)
 // --set values may hold commas ([16, 4, 4]): never split option values.
 #define CXXOPTS_VECTOR_DELIMITER '\0'
 #include <cxxopts.hpp>
@@ -20,6 +21,7 @@
 #include "coupler.hpp"
 #include "floe/wire.hpp"
 #include "floes_cmd.hpp"
+#include "keys_cmd.hpp"
 #include "lindqvist_cmd.hpp"
 #include "modules_cmd.hpp"
 #include "scene.hpp"
@@ -35,6 +37,7 @@ int usage(FILE* f) {
                "  floe check SCENE [--set KEY=VALUE]... [--quick]\n"
                "  floe lindqvist SCENE [--set KEY=VALUE]...\n"
                "  floe floes DIR [--step N | --all] [--module NAME]\n"
+               "  floe keys DIR [--names NAME,...]\n"
                "  floe modules\n"
                "  floe --version\n"
                "\nSCENE is a YAML file (see configs/ and docs/scene-format.md); --set overrides any key,\n"
@@ -67,6 +70,7 @@ int main(int argc, char** argv) {
   if (cmd == "modules") return listModules();
   if (cmd == "lindqvist") return lindqvistCommand(argc, argv);
   if (cmd == "floes") return floesCommand(argc, argv);
+  if (cmd == "keys") return keysCommand(argc, argv);
   if (cmd != "run" && cmd != "check" && cmd != "replay") {
     std::fprintf(stderr, "floe: unknown command '%s'\n", cmd.c_str());
     return usage(stderr);

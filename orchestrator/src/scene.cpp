@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "floe/curve.hpp"
 #include "floe/params.hpp"
 #include "mapping_registry.hpp"
 
@@ -40,6 +41,33 @@ std::vector<std::string> split(const std::string& s, char sep) {
 }
 
 // "pd/embedded.force" -> FieldRef
+// A module started by hand: plain tcp only on loopback (or with insecure: true); keys name a
+// directory that floe can serve from; modules sharing an endpoint share its security.
+void checkLinkSecurity(const ModuleSpec& ms, const Params& m, const std::vector<ModuleSpec>& before) {
+  if (ms.connect.empty()) {
+    if (!ms.keys.empty())
+      throw ConfigError(m.keyPath("keys"), "applies to a module started by hand only (with connect:)");
+    if (ms.insecure)
+      throw ConfigError(m.keyPath("insecure"), "applies to a module started by hand only (with connect:)");
+    return;
+  }
+  if (!ms.keys.empty()) {
+    if (ms.insecure) throw ConfigError(m.keyPath("insecure"), "contradicts keys: (CURVE encrypts the link)");
+    std::string why = curve::checkServerDir(ms.keys);
+    if (!why.empty()) throw ConfigError(m.keyPath("keys"), why);
+  } else if (ms.connect.rfind("tcp://", 0) == 0 && !curve::isLoopbackTcp(ms.connect) && !ms.insecure) {
+    throw ConfigError(m.keyPath("connect"),
+                      "plain tcp on a non-loopback address ('" + ms.connect +
+                          "') is neither authenticated nor encrypted: name a key directory (keys: DIR, made by "
+                          "`floe keys DIR`), or say insecure: true");
+  }
+  for (const ModuleSpec& o : before)
+    if (o.connect == ms.connect && (o.keys != ms.keys || o.insecure != ms.insecure))
+      throw ConfigError(m.keyPath(ms.keys != o.keys ? "keys" : "insecure"),
+                        "module '" + o.name + "' listens on the same endpoint " + ms.connect +
+                            " with other security: modules sharing an endpoint share its keys");
+}
+
 FieldRef parseRef(const std::string& s, const std::string& key, const SceneFile& sf) {
   auto slash = s.find('/');
   auto dot = s.rfind('.');
@@ -171,9 +199,12 @@ Scene SceneFile::parse() const {
       ms.connect = m.string("connect", "");
       if (!ms.connect.empty() && ms.connect.rfind("tcp://", 0) != 0 && ms.connect.rfind("ipc://", 0) != 0)
         throw ConfigError(m.keyPath("connect"), "must be tcp://HOST:PORT or ipc://PATH, got '" + ms.connect + "'");
+      ms.keys = m.string("keys", "");
+      ms.insecure = m.boolean("insecure", false);
+      checkLinkSecurity(ms, m, s.modules);
       YAML::Node section(YAML::NodeType::Map);
       for (const std::string& k : m.keys()) {
-        if (k == "exec" || k == "connect") continue;
+        if (k == "exec" || k == "connect" || k == "keys" || k == "insecure") continue;
         m.accept(k);  // validated by the module itself
         section[k] = YAML::Clone(m.node()[k]);
       }

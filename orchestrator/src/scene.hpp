@@ -38,6 +38,8 @@ struct ModuleSpec {
   std::string name;     // instance name
   std::string exec;     // as written
   std::string connect;  // non-empty: wait for a module started by hand on this endpoint
+  std::string keys;     // non-empty: CURVE on `connect`, admitting the module keys of this directory
+  bool insecure = false;  // plain tcp to a non-loopback address, said explicitly
   std::string section;  // the module's own keys as YAML text
   std::string path;     // "modules.<name>"
 };

@@ -142,6 +142,8 @@ add('exchange_no_instance', rep(PD, "exchanges: []", "exchanges:\n  - {from: pd/
 add('exchange_no_mesh', rep(PD, "exchanges: []", "exchanges:\n  - {from: pd/surface.force, to: pd2/embedded.displacement}") .replace("exchanges:", PD[PD.index('  pd:'):PD.index('exchanges')].replace('  pd:', '  pd2:') + "exchanges:", 1), "has no mesh 'surface'", None)
 add('exchange_same_instance', rep(PD, "exchanges: []", "exchanges:\n  - {from: pd/embedded.force, to: pd/embedded.displacement}"), 'an exchange connects two different module instances', 'from: pd/')
 add('exchange_bad_mapping', FEM.replace("time:", "exchanges:\n  - {from: fem/interface.displacement, to: pd/embedded.displacement, mapping: splines}\ntime:").replace("modules:\n", "modules:\n" + PD[PD.index('  pd:'):PD.index('exchanges')], 1), 'exchanges.0.mapping: must be one of', 'mapping: splines')
+add('connect_plain_tcp_everywhere', rep(PD, "exec: floe-pd", "exec: floe-pd\n    connect: tcp://0.0.0.0:5599"), "modules.pd.connect: plain tcp on a non-loopback address", 'connect:')
+add('connect_keys_missing_dir', rep(PD, "exec: floe-pd", "exec: floe-pd\n    connect: tcp://0.0.0.0:5599\n    keys: no_such_key_dir"), "modules.pd.keys: 'no_such_key_dir' is not a directory", 'keys:')
 # (dt above the stable limit needs setup(), which `floe check` does not run: test_stiff.cpp covers it.)
 # --- file references (the hull's STL; paths are relative to the working directory: the test runs
 # floe in tests/bad_scenes)

@@ -16,3 +16,5 @@ floe_add_test(test_contract SOURCES test_contract.cpp LIBS floe_orchestrator_cor
               RUNS ALL_MODULES TIMEOUT 120)
 floe_add_test(test_restart SOURCES test_restart.cpp LIBS floe_orchestrator_core floe_test_support
               RUNS floe floe-oscillator TIMEOUT 180)
+floe_add_test(test_curve SOURCES test_curve.cpp LIBS floe_orchestrator_core floe_test_support
+              RUNS floe floe-oscillator TIMEOUT 180)
