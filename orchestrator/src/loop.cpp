@@ -32,7 +32,7 @@ void Progress::show(long long done, long long steps, double dt, bool final_line)
   if (!final_line && since < (tty ? 0.25 : 10.0)) return;
   last_ = now;
   double el = std::chrono::duration<double>(now - start_).count();
-  double rate = el > 0 ? done / el : 0;
+  double rate = el > 0 ? static_cast<double>(done - first_) / el : 0;
   double eta = rate > 0 ? (steps - done) / rate : 0;
   char line[256];
   std::snprintf(line, sizeof line, "step %lld/%lld  t = %.6g s  %.4g steps/s  ETA %.0f s", done, steps,
@@ -360,7 +360,7 @@ void TimeLoop::run() {
   } else if (scene_.field_interval > 0) {
     output(0, false);
   }
-  progress_.start();
+  progress_.start(n);
   stopped_by_ = "steps";
   for (; n < plan_.steps; ++n) {
     pos_.step = n;

@@ -22,12 +22,18 @@ namespace floe::orch {
 class Progress {
  public:
   explicit Progress(bool enabled) : enabled_(enabled) {}
-  void start() { start_ = last_ = Clock::now(); }
+  // `first`: the step the loop starts from (a restart's checkpoint step): the rate and the ETA
+  // count the steps run since, not those restored.
+  void start(long long first) {
+    start_ = last_ = Clock::now();
+    first_ = first;
+  }
   void show(long long done, long long steps, double dt, bool final_line);
 
  private:
   bool enabled_;
   Clock::time_point start_, last_;
+  long long first_ = 0;
 };
 
 class TimeLoop {

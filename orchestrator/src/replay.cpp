@@ -154,7 +154,7 @@ void Replay::steps() {
   std::string global_text = tr_.text(inst_, "global_text");
   std::vector<std::vector<double>> inputs(order.size());
   std::vector<OutBlock> blocks(order.size());
-  progress_.start();
+  progress_.start(0);
   for (long long n = 0; n < steps_; ++n) {
     pos_.step = n;
     for (std::size_t b = 0; b < order.size(); ++b) {
