@@ -4,7 +4,11 @@ speed, beside Lindqvist (1989) and Riska et al. (1997), as in the paper's Fig. 1
 
 Run the cases (one `floe run` each; hours: docs/ship.md gives the wall times):
 
-    /usr/bin/python3 tools/validation_sweep.py run --speeds 2 7 --out /tmp/vsweep [--floe build/bin/floe]
+    /usr/bin/python3 tools/validation_sweep.py run --speeds 2 7 --out /tmp/vsweep [--floe build/bin/floe] \\
+        [--parallel 2]
+
+--parallel N runs N cases at once, each on its own core with one PD thread (on this 2-core
+machine the validation scene runs about as fast on one thread as on two: docs/ship.md).
 
 Plot finished runs (any run directories of configs/ship_ice_validation.yaml, e.g. the shipped
 scene's at 3 kn; --pair REF RUN adds the run-to-run scatter of two runs at one speed):
@@ -33,6 +37,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import time
 
 import h5py
 import numpy as np
@@ -59,57 +64,122 @@ def sh(cmd):
     return r.stdout
 
 
-def case_sets(v_kn, dt, window):
-    """--set overrides of the validation scene at v_kn knots."""
+RHO_I, RHO_W, G = 894.0, 1025.0, 9.81   # the scene's ice and water densities, gravity
+
+
+def thickness_sets(h):
+    """--set overrides that give the validation scene ice of thickness h (m) instead of 1 m, at
+    the same resolution through the thickness (2 PD layers: dx = h/2, horizon 3 dx) and floating
+    at its draft rho_i/rho_w h; the FEM's buoyancy tractions scale with h as in eq. 19-21 (the
+    scene's 5027.625 and 3742.515 Pa at 1 m), its Winkler stiffness rho_w g does not."""
+    if h == 1.0:
+        return []
+    z0 = -RHO_I / RHO_W * h
+    z1 = z0 + h
+    return [
+        f"modules.pd.dx={h / 2:g}",
+        f"modules.pd.origin=[0.0, 0.0, {z0:.6g}]",
+        f"modules.fem.tractions=[{{face: zmin, value: [0, 0, {RHO_W * G * h / 2:.10g}]}}, "
+        f"{{face: zmax, value: [0, 0, {(RHO_I - RHO_W / 2) * G * h:.10g}]}}]",
+        f"modules.hull.ice.thickness={h:g}",
+    ]
+
+
+def case_sets(v_kn, dt, window, h=1.0):
+    """--set overrides of the validation scene at v_kn knots in ice h m thick."""
     v = v_kn * KNOT
     duration = (BOW_LENGTH + START) / v + window
     steps = math.ceil(duration / dt)
     stem_end = duration * v - START
     pd_end = max(PD_END, 2.0 * math.ceil((stem_end + STEM_MARGIN) / 2.0))  # FEM elements are 2 m
     sets = [f"modules.hull.speed_knots={v_kn:g}", f"time.steps={steps}", f"output.fields={max(1, steps // 10)}"]
-    if pd_end > PD_END:
+    if pd_end > PD_END or h != 1.0:
+        z0, z1 = (Z0, Z1) if h == 1.0 else (-RHO_I / RHO_W * h, h - RHO_I / RHO_W * h)
+        zlo, zhi = (-1.0, 0.2) if h == 1.0 else (z0 - 0.1, z1 + 0.1)
         L = pd_end + FEM_BEYOND
         n = int(round(L / 2.0))
         sets += [
             "modules.fem.mesh.boxes=["
-            f"{{origin: [0.0, -60.0, {Z0}], size: [{L:g}, 40.0, 1.0], divisions: [{n}, 20, 1]}}, "
-            f"{{origin: [0.0, 20.0, {Z0}], size: [{L:g}, 40.0, 1.0], divisions: [{n}, 20, 1]}}, "
-            f"{{origin: [{pd_end:g}, -20.0, {Z0}], size: [{FEM_BEYOND:g}, 40.0, 1.0], divisions: [22, 20, 1]}}]",
-            f"modules.fem.interface={{box: {{min: [-0.01, -22.01, -1.0], max: [{pd_end + 2.01:g}, 22.01, 0.2]}}}}",
-            f"modules.pd.regions=[{{min: [0.0, -{HALF_WIDTH:g}, {Z0}], max: [{pd_end:g}, {HALF_WIDTH:g}, {Z1}]}}]",
+            f"{{origin: [0.0, -60.0, {z0:.6g}], size: [{L:g}, 40.0, {h:g}], divisions: [{n}, 20, 1]}}, "
+            f"{{origin: [0.0, 20.0, {z0:.6g}], size: [{L:g}, 40.0, {h:g}], divisions: [{n}, 20, 1]}}, "
+            f"{{origin: [{pd_end:g}, -20.0, {z0:.6g}], size: [{FEM_BEYOND:g}, 40.0, {h:g}], divisions: [22, 20, 1]}}]",
+            f"modules.fem.interface={{box: {{min: [-0.01, -22.01, {zlo:.6g}], max: [{pd_end + 2.01:g}, 22.01, {zhi:.6g}]}}}}",
+            f"modules.pd.regions=[{{min: [0.0, -{HALF_WIDTH:g}, {z0:.6g}], max: [{pd_end:g}, {HALF_WIDTH:g}, {z1:.6g}]}}]",
             "modules.pd.embedded=["
-            f"{{min: [{pd_end:g}, -21.5, {Z0}], max: [{pd_end + 1.5:g}, 21.5, {Z1}]}}, "
-            f"{{min: [0.0, -21.5, {Z0}], max: [{pd_end:g}, -20.0, {Z1}]}}, "
-            f"{{min: [0.0, 20.0, {Z0}], max: [{pd_end:g}, 21.5, {Z1}]}}]",
+            f"{{min: [{pd_end:g}, -21.5, {z0:.6g}], max: [{pd_end + 1.5:g}, 21.5, {z1:.6g}]}}, "
+            f"{{min: [0.0, -21.5, {z0:.6g}], max: [{pd_end:g}, -20.0, {z1:.6g}]}}, "
+            f"{{min: [0.0, 20.0, {z0:.6g}], max: [{pd_end:g}, 21.5, {z1:.6g}]}}]",
         ]
-    return sets
+    return sets + thickness_sets(h)
 
 
-def auto_dt(floe):
+def auto_dt(floe, h=1.0):
     """The scene's automatic dt, exactly (a one-step run; `floe check` prints it rounded)."""
     with tempfile.TemporaryDirectory(prefix="floe-validation-sweep-") as tmp:
         probe = os.path.join(tmp, "probe")
-        sh([floe, "run", SCENE, "--out", probe, "--quiet", "--set", "time.steps=1", "--set", "output.fields=0"])
+        cmd = [floe, "run", SCENE, "--out", probe, "--quiet", "--set", "time.steps=1", "--set", "output.fields=0"]
+        for s in case_sets(3.0, 1.0, 0.0, h)[3:]:
+            cmd += ["--set", s]
+        sh(cmd)
         with open(os.path.join(probe, "summary.json")) as f:
             return json.load(f)["dt"]
 
 
 def cmd_run(a):
-    dt = auto_dt(a.floe)
+    dt = auto_dt(a.floe, a.thickness)
     os.makedirs(a.out, exist_ok=True)
+    cases = []
     for v in a.speeds:
-        d = os.path.join(a.out, f"v{v:g}")
+        d = os.path.join(a.out, f"v{v:g}" + ("" if a.thickness == 1.0 else f"_h{a.thickness:g}"))
         cmd = [a.floe, "run", SCENE, "--out", d, "--quiet", "--checkpoint-every", "20000"]
-        for s in case_sets(v, dt, a.window) + a.set:
+        extra = list(a.set)
+        if a.parallel > 1:
+            # One PD thread per case, each case on its own core: the cases are bitwise those of
+            # any thread count, and the validation scene gains little from a second thread.
+            extra.append("modules.pd.threads=1")
+        for s in case_sets(v, dt, a.window, a.thickness) + extra:
             cmd += ["--set", s]
         print(" ".join(f"'{c}'" if " " in c else c for c in cmd), flush=True)
-        if a.dry_run:
-            continue
-        sh(cmd)
-        with open(os.path.join(d, "summary.json")) as f:
-            s = json.load(f)
-        print(f"{v:g} kn: steady_ice_resistance_N {s['steady_ice_resistance_N']:.6g}, wall {s['wall_s']:.0f} s",
-              flush=True)
+        cases.append((v, d, cmd))
+    if a.dry_run:
+        return
+    running = []  # (v, d, process, core)
+    failed = []
+
+    def reap(block):
+        for item in list(running):
+            v, d, proc, core = item
+            if proc.poll() is None and not block:
+                continue
+            proc.wait()
+            running.remove(item)
+            if proc.returncode != 0:
+                failed.append(f"{v:g} kn (exit {proc.returncode}; see {d}/floe.log)")
+                continue
+            with open(os.path.join(d, "summary.json")) as f:
+                s = json.load(f)
+            print(f"{v:g} kn: steady_ice_resistance_N {s['steady_ice_resistance_N']:.6g}, wall {s['wall_s']:.0f} s",
+                  flush=True)
+            return core
+        return None
+
+    free = list(range(a.parallel))
+    for v, d, cmd in cases:
+        while not free:
+            core = reap(block=False)
+            if core is None:
+                time.sleep(2)
+            else:
+                free.append(core)
+        core = free.pop(0)
+        os.makedirs(d, exist_ok=True)
+        log = open(os.path.join(d, "floe.log"), "w")
+        pinned = ["taskset", "-c", str(core % os.cpu_count())] + cmd if a.parallel > 1 else cmd
+        running.append((v, d, subprocess.Popen(pinned, stdout=log, stderr=subprocess.STDOUT), core))
+    while running:
+        reap(block=True)
+    if failed:
+        sys.exit("failed: " + ", ".join(failed))
 
 
 def window_means(d, s, width=2.0):
@@ -229,8 +299,12 @@ def main():
     r.add_argument("--speeds", type=float, nargs="+", required=True)
     r.add_argument("--out", required=True)
     r.add_argument("--window", type=float, default=10.3, help="seconds with the whole bow breadth in the ice")
+    r.add_argument("--thickness", type=float, default=1.0,
+                   help="ice thickness [m] (default the scene's 1.0; 2 PD layers at any thickness)")
     r.add_argument("--set", action="append", default=[])
     r.add_argument("--dry-run", action="store_true", help="print the commands only")
+    r.add_argument("--parallel", type=int, default=1,
+                   help="cases run at once, each pinned to one core with one PD thread (default 1)")
     p = sub.add_parser("plot")
     p.add_argument("dirs", nargs="+")
     p.add_argument("--pair", nargs=2, action="append", metavar=("REF", "RUN"))
