@@ -10,6 +10,11 @@ Run the cases (one `floe run` each; hours: docs/ship.md gives the wall times):
 --parallel N runs N cases at once, each on its own core with one PD thread (on this 2-core
 machine the validation scene runs about as fast on one thread as on two: docs/ship.md).
 
+Thickness (run --thickness H at one speed; the exponent against Lindqvist's):
+
+    /usr/bin/python3 tools/validation_sweep.py run --speeds 3 --thickness 0.75 --out /tmp/vsweep
+    /usr/bin/python3 tools/validation_sweep.py thickness /tmp/vsweep/v3_h0.75 /tmp/validation --out /tmp/vsweep
+
 Plot finished runs (any run directories of configs/ship_ice_validation.yaml, e.g. the shipped
 scene's at 3 kn; --pair REF RUN adds the run-to-run scatter of two runs at one speed):
 
@@ -197,6 +202,18 @@ def window_means(d, s, width=2.0):
     return out
 
 
+def window_span(wm):
+    """The 2-s window means' range as table text, in MN."""
+    return f"{min(wm) / 1e6:.2f}-{max(wm) / 1e6:.2f}" if wm else "-"
+
+
+def save_figure(fig, ax, path, which="major"):
+    ax.grid(alpha=0.3, which=which)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
 def lindqvist(floe, v_kn):
     return json.loads(sh([floe, "lindqvist", SCENE, "--set", f"modules.hull.speed_knots={v_kn:g}"]))
 
@@ -270,25 +287,103 @@ def cmd_plot(a):
     ax.set_ylabel("ice resistance [MN]")
     ax.set_title("ship_ice_validation (2 layers, dx = 0.5 m, h = 1 m): steady window\n"
                  "thick bars: two runs (sheet moved 1e-6 m); thin: 2-s window means", fontsize=9)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
     png = os.path.join(a.out, "validation_speed.png")
-    fig.savefig(png, dpi=120)
+    save_figure(fig, ax, png)
 
     print("| speed [kn] | steady resistance [MN] | 2-s windows [MN] | Lindqvist c+b [MN] | error | "
           "Lindqvist total [MN] | Riska [MN] | steps | wall [s] |")
     print("|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        wm = r["window_means_2s_N"]
-        span = f"{min(wm) / 1e6:.2f}-{max(wm) / 1e6:.2f}" if wm else "-"
-        print(f"| {r['speed_knots']:g} | {r['steady_ice_resistance_N'] / 1e6:.3f} | {span} | "
+        print(f"| {r['speed_knots']:g} | {r['steady_ice_resistance_N'] / 1e6:.3f} | {window_span(r['window_means_2s_N'])} | "
               f"{r['lindqvist_crushing_bending_N'] / 1e6:.3f} | {100 * r['error_vs_crushing_bending']:+.1f} % | "
               f"{r['lindqvist_total_N'] / 1e6:.3f} | {r['riska_total_N'] / 1e6:.3f} | {r['steps']} | {r['wall_s']:.0f} |")
     if "ratio_highest_to_lowest_speed" in result:
         s = result["speeds_compared_knots"]
         print(f"\nR({s[1]:g} kn) / R({s[0]:g} kn) = {result['ratio_highest_to_lowest_speed']:.3f}; "
               f"Lindqvist crushing + bending: {result['lindqvist_ratio_crushing_bending']:.3f}")
+    print(png)
+
+
+def lindqvist_at(floe, v_kn, h):
+    return json.loads(sh([floe, "lindqvist", SCENE, "--set", f"modules.hull.speed_knots={v_kn:g}",
+                          "--set", f"modules.hull.ice.thickness={h:g}"]))
+
+
+def cmd_thickness(a):
+    """Thickness sweep at one speed: the log-log slope of floe's steady resistance against
+    Lindqvist's crushing + bending (issue 12's band: 1.2-2.0)."""
+    rows = []
+    for d in a.dirs:
+        with open(os.path.join(d, "summary.json")) as f:
+            s = json.load(f)
+        if s.get("scene") != "ship_ice_validation":
+            sys.exit(f"{d}: scene {s.get('scene')!r}, not ship_ice_validation")
+        h = s["ice_thickness_m"]
+        v = round(s["speed_m_per_s"] / KNOT, 6)
+        lq = lindqvist_at(a.floe, v, h)
+        cb = lq["lindqvist_crushing_N"] + lq["lindqvist_bending_N"]
+        R = s["steady_ice_resistance_N"]
+        rows.append({"dir": os.path.abspath(d), "ice_thickness_m": h, "speed_knots": v, "steady_ice_resistance_N": R,
+                     "steady_ice_resistance_std_N": s["steady_ice_resistance_std_N"],
+                     "steady_window_s": s["steady_window_s"], "window_means_2s_N": window_means(d, s),
+                     "particles": s.get("particles"), "steps": s["steps"], "wall_s": s["wall_s"],
+                     "broken_bonds": s.get("broken_bonds"), "lindqvist_crushing_bending_N": cb,
+                     "lindqvist_total_N": lq["lindqvist_total_N"], "riska_total_N": lq["riska_total_N"],
+                     "error_vs_crushing_bending": R / cb - 1})
+    rows.sort(key=lambda r: r["ice_thickness_m"])
+    if len({r["speed_knots"] for r in rows}) != 1:
+        sys.exit("the runs are at different speeds")
+    result = {"rows": rows}
+    if len({r["ice_thickness_m"] for r in rows}) != len(rows):
+        sys.exit("two runs at the same thickness: give one run per thickness")
+    if len(rows) >= 2:
+        lo, hi = rows[0], rows[-1]
+        lh = math.log(hi["ice_thickness_m"] / lo["ice_thickness_m"])
+        result["thickness_exponent"] = math.log(hi["steady_ice_resistance_N"] / lo["steady_ice_resistance_N"]) / lh
+        result["lindqvist_exponent_crushing_bending"] = (
+            math.log(hi["lindqvist_crushing_bending_N"] / lo["lindqvist_crushing_bending_N"]) / lh)
+        result["thicknesses_compared_m"] = [lo["ice_thickness_m"], hi["ice_thickness_m"]]
+    os.makedirs(a.out, exist_ok=True)
+    with open(os.path.join(a.out, "validation_thickness.json"), "w") as f:
+        json.dump(result, f, indent=1)
+
+    v = rows[0]["speed_knots"]
+    hs = np.linspace(0.4, 1.1, 15)
+    curve = [lindqvist_at(a.floe, v, h) for h in hs]
+    cb = np.array([c["lindqvist_crushing_N"] + c["lindqvist_bending_N"] for c in curve])
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    ax.loglog(hs, np.array([c["lindqvist_total_N"] for c in curve]) / 1e6, "-", color="C3", label="Lindqvist total")
+    ax.loglog(hs, cb / 1e6, "--", color="C3", label="Lindqvist crushing + bending")
+    ax.loglog(hs, np.array([c["riska_total_N"] for c in curve]) / 1e6, "-.", color="C2", label="Riska et al. (1997)")
+    x = [r["ice_thickness_m"] for r in rows]
+    y = [r["steady_ice_resistance_N"] / 1e6 for r in rows]
+    ax.loglog(x, y, "o-", color="C0", label="floe PD-FEM: steady_ice_resistance_N")
+    for r in rows:
+        if r["window_means_2s_N"]:
+            R = r["steady_ice_resistance_N"] / 1e6
+            lo_, hi_ = min(r["window_means_2s_N"]) / 1e6, max(r["window_means_2s_N"]) / 1e6
+            ax.errorbar([r["ice_thickness_m"]], [R], yerr=[[R - lo_], [hi_ - R]], fmt="none", ecolor="C0",
+                        capsize=3, lw=0.8, alpha=0.6)
+    ax.set_xlabel("ice thickness h [m]")
+    ax.set_ylabel("ice resistance [MN]")
+    title = f"ship_ice_validation at {v:g} kn (2 layers, dx = h/2): steady window; bars: 2-s window means"
+    if "thickness_exponent" in result:
+        title += (f"\nexponent {result['thickness_exponent']:.2f} (Lindqvist c+b "
+                  f"{result['lindqvist_exponent_crushing_bending']:.2f}; issue band 1.2-2.0)")
+    ax.set_title(title, fontsize=8)
+    png = os.path.join(a.out, "validation_thickness.png")
+    save_figure(fig, ax, png, which="both")
+    print("| h [m] | particles | steady resistance [MN] | 2-s windows [MN] | Lindqvist c+b [MN] | error | Riska [MN] "
+          "| steps | wall [s] |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        print(f"| {r['ice_thickness_m']:g} | {r['particles']} | {r['steady_ice_resistance_N'] / 1e6:.3f} | "
+              f"{window_span(r['window_means_2s_N'])} | "
+              f"{r['lindqvist_crushing_bending_N'] / 1e6:.3f} | {100 * r['error_vs_crushing_bending']:+.1f} % | "
+              f"{r['riska_total_N'] / 1e6:.3f} | {r['steps']} | {r['wall_s']:.0f} |")
+    if "thickness_exponent" in result:
+        print(f"\nthickness exponent {result['thickness_exponent']:.3f}; Lindqvist crushing + bending "
+              f"{result['lindqvist_exponent_crushing_bending']:.3f}")
     print(png)
 
 
@@ -309,10 +404,13 @@ def main():
     p.add_argument("dirs", nargs="+")
     p.add_argument("--pair", nargs=2, action="append", metavar=("REF", "RUN"))
     p.add_argument("--out", required=True)
-    for q in (r, p):
+    t = sub.add_parser("thickness", help="thickness sweep at one speed: log-log exponent, validation_thickness.png")
+    t.add_argument("dirs", nargs="+")
+    t.add_argument("--out", required=True)
+    for q in (r, p, t):
         q.add_argument("--floe", default=os.path.join(ROOT, "build", "bin", "floe"))
     a = ap.parse_args()
-    cmd_run(a) if a.cmd == "run" else cmd_plot(a)
+    {"run": cmd_run, "plot": cmd_plot, "thickness": cmd_thickness}[a.cmd](a)
 
 
 if __name__ == "__main__":
