@@ -207,10 +207,7 @@ int exchangeBench(int argc, char** argv) {
   char tmpl[] = "/tmp/floe-bench-XXXXXX";
   if (!mkdtemp(tmpl)) return 1;
   std::string dir = tmpl;
-  floe::json::Object out;
-  out.add("benchmark", "exchange").add("transport", "ipc");
-  std::string cases = "[";
-  bool first = true;
+  floe::json::Value cases = floe::json::Value::array();
   for (long long doubles : {3LL, 3000LL, 300000LL}) {
     int n = doubles >= 300000 ? std::max(10, steps / 10) : steps;
     std::vector<double> bare = bareZmq(doubles, n + 20, dir);
@@ -222,17 +219,18 @@ int exchangeBench(int argc, char** argv) {
       std::vector<double> t;
       for (int i = 0; i < n; ++i) t.push_back(d.step(static_cast<std::uint64_t>(i + 20)));
       Stats s = stats(t);
-      floe::json::Object c;
-      c.add("doubles", doubles).add("modules", modules).add("steps", n);
-      c.add("median_us", s.median_us).add("p99_us", s.p99_us);
-      c.add("bare_zmq_median_us", b.median_us).add("bare_zmq_p99_us", b.p99_us);
-      c.add("overhead_median_us", s.median_us - modules * b.median_us);
-      cases += std::string(first ? "" : ", ") + c.str(0);
-      first = false;
+      cases.push_back({{"doubles", doubles},
+                       {"modules", modules},
+                       {"steps", n},
+                       {"median_us", s.median_us},
+                       {"p99_us", s.p99_us},
+                       {"bare_zmq_median_us", b.median_us},
+                       {"bare_zmq_p99_us", b.p99_us},
+                       {"overhead_median_us", s.median_us - modules * b.median_us}});
     }
   }
-  out.raw("cases", cases + "]");
-  std::printf("%s\n", out.str().c_str());
+  floe::json::Value out = {{"benchmark", "exchange"}, {"transport", "ipc"}, {"cases", std::move(cases)}};
+  std::printf("%s\n", floe::json::text(out).c_str());
   std::filesystem::remove_all(dir);
   return 0;
 }

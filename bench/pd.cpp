@@ -12,6 +12,7 @@
 
 #include "bench.hpp"
 #include "bench_lattice.hpp"
+#include "floe/json.hpp"
 #include "pd_model.hpp"
 #include "short_range.hpp"
 
@@ -85,14 +86,28 @@ int runPd(int argc, char** argv) {
   const auto& pt = m.phaseTimes();
   const double force_s = (pt.force_s - before.force_s) / steps;
   const double update_s = (pt.update_s - before.update_s) / steps;
-  std::printf(
-      "{\"particles\": %.0f, \"bonds_per_particle\": %.4f, \"stencil\": %d, \"steps\": %d, \"threads\": %d, "
-      "\"surface_correction\": %d, \"energy\": %d, \"precision\": \"%s\", \"short_range\": %d, \"short_range_pairs_listed\": %zu, \"s_per_step\": %.6e, \"particle_steps_per_s\": %.6e, "
-      "\"bond_updates_per_s\": %.6e, \"bytes_per_particle\": %.1f, \"broken_bonds\": %lld, \"stable_dt\": %.4e, "
-      "\"force_s\": %.6e, \"update_s\": %.6e, \"short_range_s\": %.6e, \"guard_s\": null, \"contact_s\": null}\n",
-      n, bpp, m.stencilSize(), steps, omp_get_max_threads(), correction, energy, precision.c_str(), short_range, sr.listedPairs(), sps, n / sps, n * bpp / sps,
-      static_cast<double>(m.bytesAllocated()) / n, static_cast<long long>(m.brokenBonds()), m.stableTimeStep(),
-      force_s, update_s, short_range_s / steps);
+  const floe::json::Value o = {{"particles", m.particleCount()},
+                               {"bonds_per_particle", bpp},
+                               {"stencil", m.stencilSize()},
+                               {"steps", steps},
+                               {"threads", omp_get_max_threads()},
+                               {"surface_correction", correction},
+                               {"energy", energy},
+                               {"precision", precision},
+                               {"short_range", short_range},
+                               {"short_range_pairs_listed", sr.listedPairs()},
+                               {"s_per_step", sps},
+                               {"particle_steps_per_s", n / sps},
+                               {"bond_updates_per_s", n * bpp / sps},
+                               {"bytes_per_particle", static_cast<double>(m.bytesAllocated()) / n},
+                               {"broken_bonds", static_cast<long long>(m.brokenBonds())},
+                               {"stable_dt", m.stableTimeStep()},
+                               {"force_s", force_s},
+                               {"update_s", update_s},
+                               {"short_range_s", short_range_s / steps},
+                               {"guard_s", nullptr},
+                               {"contact_s", nullptr}};
+  std::printf("%s\n", floe::json::text(o, 0).c_str());
   return 0;
 }
 

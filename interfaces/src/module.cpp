@@ -83,27 +83,20 @@ Description descriptionFromYaml(const std::string& text) {
 }
 
 std::string descriptionToJson(const Description& d) {
-  std::string meshes = "[";
-  for (std::size_t i = 0; i < d.meshes.size(); ++i) {
-    const MeshDecl& m = d.meshes[i];
-    std::string fields = "[";
-    for (std::size_t j = 0; j < m.fields.size(); ++j) {
-      const FieldDecl& f = m.fields[j];
-      json::Object o;
-      o.add("name", f.name).add("components", f.components).add("direction", f.written ? "write" : "read");
-      o.add("timing", f.timing == FieldTiming::State ? "state" : "response").add("extensive", f.extensive);
-      o.add("unit", f.unit);
-      fields += (j ? ", " : "") + o.str(0);
-    }
-    json::Object mo;
-    mo.add("name", m.name).add("adopted", m.adopted).raw("fields", fields + "]");
-    meshes += (i ? ", " : "") + mo.str(0);
+  json::Value meshes = json::Value::array();
+  for (const MeshDecl& m : d.meshes) {
+    json::Value fields = json::Value::array();
+    for (const FieldDecl& f : m.fields)
+      fields.push_back({{"name", f.name},
+                        {"components", f.components},
+                        {"direction", f.written ? "write" : "read"},
+                        {"timing", f.timing == FieldTiming::State ? "state" : "response"},
+                        {"extensive", f.extensive},
+                        {"unit", f.unit}});
+    meshes.push_back({{"name", m.name}, {"adopted", m.adopted}, {"fields", std::move(fields)}});
   }
-  std::string results = "[";
-  for (std::size_t i = 0; i < d.results.size(); ++i) results += (i ? ", " : "") + json::quote(d.results[i]);
-  json::Object o;
-  o.add("kind", d.kind).add("summary", d.summary).raw("meshes", meshes + "]").raw("results", results + "]");
-  return o.str(2);
+  json::Value o = {{"kind", d.kind}, {"summary", d.summary}, {"meshes", std::move(meshes)}, {"results", d.results}};
+  return json::text(o);
 }
 
 }  // namespace floe

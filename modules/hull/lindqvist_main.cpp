@@ -65,23 +65,22 @@ int main(int argc, char** argv) {
     auto r = floe::hull::lindqvist(in);
     floe::hull::shareShipAndIce(rin, in);
     auto rr = floe::hull::riska(rin);
-    floe::json::Object o;
-    o.add("lindqvist_crushing_N", r.crushing_N)
-        .add("lindqvist_bending_N", r.bending_N)
-        .add("lindqvist_submersion_N", r.submersion_N)
-        .add("lindqvist_total_N", r.total_N)
-        .add("lindqvist_crushing_bending_N", r.crushing_N + r.bending_N)
-        .add("lindqvist_crushing_bending_speed_factor", r.crushing_bending_speed_factor)
-        .add("lindqvist_submersion_speed_factor", r.submersion_speed_factor)
-        .add("stem_angle_deg", r.stem_angle_deg)
-        .add("waterline_angle_deg", r.waterline_angle_deg)
-        .add("flare_angle_deg", r.flare_angle_deg)
-        .add("speed_m_per_s", r.speed_m_per_s)
-        .add("ice_thickness_m", r.ice_thickness_m)
-        .add("riska_total_N", rr.total_N)
-        .add("riska_C1_N", rr.C1_N)
-        .add("riska_C2_N_s_per_m", rr.C2_N_s_per_m);
-    std::printf("%s\n", o.str().c_str());
+    floe::json::Value o = {{"lindqvist_crushing_N", r.crushing_N},
+                           {"lindqvist_bending_N", r.bending_N},
+                           {"lindqvist_submersion_N", r.submersion_N},
+                           {"lindqvist_total_N", r.total_N},
+                           {"lindqvist_crushing_bending_N", r.crushing_N + r.bending_N},
+                           {"lindqvist_crushing_bending_speed_factor", r.crushing_bending_speed_factor},
+                           {"lindqvist_submersion_speed_factor", r.submersion_speed_factor},
+                           {"stem_angle_deg", r.stem_angle_deg},
+                           {"waterline_angle_deg", r.waterline_angle_deg},
+                           {"flare_angle_deg", r.flare_angle_deg},
+                           {"speed_m_per_s", r.speed_m_per_s},
+                           {"ice_thickness_m", r.ice_thickness_m},
+                           {"riska_total_N", rr.total_N},
+                           {"riska_C1_N", rr.C1_N},
+                           {"riska_C2_N_s_per_m", rr.C2_N_s_per_m}};
+    std::printf("%s\n", floe::json::text(o).c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "floe_lindqvist: %s\n", e.what());
     return 1;

@@ -114,7 +114,7 @@ double median(std::vector<double> v) {
 }
 
 // Floes of one output: labels (0 sheet, -1 rubble, 1..n floes), reference points, displacement.
-std::string stepJson(int index, const Grid& g, const std::vector<double>& ref, const std::vector<double>& u,
+json::Value stepJson(int index, const Grid& g, const std::vector<double>& ref, const std::vector<double>& u,
                      const std::vector<double>& label, double dx, bool plane) {
   const std::size_t n = label.size();
   double x0 = 0, y0 = 0;
@@ -143,8 +143,7 @@ std::string stepJson(int index, const Grid& g, const std::vector<double>& ref, c
   }
   std::vector<double> lengths;
   double total_area = 0;
-  std::ostringstream list;
-  list << "[";
+  json::Value list = json::Value::array();
   for (std::size_t i = 0; i < floes.size(); ++i) {
     auto& fl = floes[i];
     fl.id = static_cast<int>(i) + 1;
@@ -157,22 +156,26 @@ std::string stepJson(int index, const Grid& g, const std::vector<double>& ref, c
     for (int d = 0; d < 3; ++d) fl.centroid[d] /= static_cast<double>(fl.particles);
     lengths.push_back(fl.length);
     total_area += fl.area;
-    list << (i ? ",\n      " : "\n      ") << "{\"id\": " << fl.id << ", \"particles\": " << fl.particles
-         << ", \"columns\": " << fl.columns << ", \"area_m2\": " << json::number(fl.area)
-         << ", \"length_m\": " << json::number(fl.length) << ", \"centroid_m\": [" << json::number(fl.centroid[0])
-         << ", " << json::number(fl.centroid[1]) << ", " << json::number(fl.centroid[2]) << "]}";
+    list.push_back({{"id", fl.id},
+                    {"particles", fl.particles},
+                    {"columns", fl.columns},
+                    {"area_m2", fl.area},
+                    {"length_m", fl.length},
+                    {"centroid_m", {fl.centroid[0], fl.centroid[1], fl.centroid[2]}}});
   }
-  list << (floes.empty() ? "]" : "\n    ]");
   double mean = 0;
   for (double l : lengths) mean += l;
   mean = lengths.empty() ? std::nan("") : mean / static_cast<double>(lengths.size());
-  std::ostringstream o;
-  o << "\"output\": " << index << ", \"time_s\": " << json::number(g.time) << ", \"particles\": " << n
-    << ", \"sheet_particles\": " << sheet << ", \"rubble_particles\": " << rubble << ", \"floe_count\": " << nf
-    << ", \"floe_median_length_m\": " << json::number(median(lengths))
-    << ", \"floe_mean_length_m\": " << json::number(mean) << ", \"floe_area_m2\": " << json::number(total_area)
-    << ", \"floes\": " << list.str();
-  return o.str();
+  return {{"output", index},
+          {"time_s", json::real(g.time)},
+          {"particles", n},
+          {"sheet_particles", sheet},
+          {"rubble_particles", rubble},
+          {"floe_count", nf},
+          {"floe_median_length_m", json::real(median(lengths))},
+          {"floe_mean_length_m", json::real(mean)},
+          {"floe_area_m2", json::real(total_area)},
+          {"floes", std::move(list)}};
 }
 
 std::string findTool() {
@@ -294,7 +297,7 @@ int floesCommand(int argc, char** argv) {
       file = fs::exists(h5) ? H5Fopen(h5.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT) : -1;
     }
     if (file < 0) throw Fail("cannot open " + h5.string());
-    std::vector<std::string> entries;
+    std::vector<json::Value> entries;
     try {
       for (int i : chosen) {
         const Grid& g = grids[static_cast<std::size_t>(i)];
@@ -314,37 +317,35 @@ int floesCommand(int argc, char** argv) {
     H5Fclose(file);
 
     // breaking_length_m comes from floe-pd's finalize (it needs the hull at every output).
-    std::string breaking = "null", finished = "false";
-    if (fs::exists(dir / "summary.json")) {
-      finished = "true";
+    json::Value breaking = nullptr;
+    const bool finished = fs::exists(dir / "summary.json");
+    if (finished) {
       try {
-        const YAML::Node s = YAML::LoadFile((dir / "summary.json").string());
-        if (s["breaking_length_m"] && !s["breaking_length_m"].IsNull())
-          breaking = json::number(s["breaking_length_m"].as<double>());
+        std::ifstream in(dir / "summary.json");
+        const json::Value s = json::Value::parse(in);
+        if (s.contains("breaking_length_m") && s["breaking_length_m"].is_number()) breaking = s["breaking_length_m"];
       } catch (const std::exception& e) {
         throw Fail((dir / "summary.json").string() + ": " + e.what());
       }
     }
-    std::ostringstream o;
-    o << "{\n  \"dir\": " << json::quote(dir.string()) << ",\n  \"module\": " << json::quote(name)
-      << ",\n  \"dx_m\": " << json::number(dx) << ",\n  \"min_floe_length_m\": " << json::number(m * dx)
-      << ",\n  \"definitions\": " << json::quote(
-             "components of the intact-bond graph; label 0 = level ice (components held by a boundary condition or "
-             "the FEM, else the largest), -1 = rubble (equivalent length below the horizon delta), 1..n = floes; "
-             "area = distinct (x, y) reference lattice columns x dx^2, length = sqrt(area), centroid = mean current "
-             "position (docs/floes.md)")
-      << ",\n  \"run_finished\": " << finished << ",\n  \"breaking_length_m\": " << breaking << ",\n  "
-      << entries.back();
-    if (args.count("all")) {
-      o << ",\n  \"series\": [";
-      for (std::size_t i = 0; i < entries.size(); ++i) o << (i ? ",\n    {" : "\n    {") << entries[i] << "}";
-      o << "\n  ]";
-    }
-    o << "\n}\n";
+    json::Value o = {
+        {"dir", dir.string()},
+        {"module", name},
+        {"dx_m", dx},
+        {"min_floe_length_m", m * dx},
+        {"definitions",
+         "components of the intact-bond graph; label 0 = level ice (components held by a boundary condition or "
+         "the FEM, else the largest), -1 = rubble (equivalent length below the horizon delta), 1..n = floes; "
+         "area = distinct (x, y) reference lattice columns x dx^2, length = sqrt(area), centroid = mean current "
+         "position (docs/floes.md)"},
+        {"run_finished", finished},
+        {"breaking_length_m", breaking}};
+    for (const auto& [k, v] : entries.back().items()) o[k] = v;  // the output chosen (the last of --all)
+    if (args.count("all")) o["series"] = entries;
     const fs::path out = dir / "floes.json", tmp = dir / "floes.json.tmp";
     {
       std::ofstream f(tmp);
-      f << o.str();
+      f << json::text(o) << "\n";
       if (!f) throw Fail("cannot write " + tmp.string());
     }
     fs::rename(tmp, out);

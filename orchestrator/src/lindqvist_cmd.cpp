@@ -43,10 +43,10 @@ bool declaresLindqvist(const std::string& exe) {
   while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
   if (pclose(p) != 0 || out.empty()) return false;
   try {
-    YAML::Node d = YAML::Load(out);
-    if (d["results"])
+    json::Value d = json::Value::parse(out);
+    if (d.contains("results"))
       for (const auto& r : d["results"])
-        if (r.as<std::string>() == "lindqvist_total_N") return true;
+        if (r.is_string() && r.get<std::string>() == "lindqvist_total_N") return true;
   } catch (const std::exception&) {
   }
   return false;
@@ -150,19 +150,20 @@ int lindqvistCommand(int argc, char** argv) {
       fs::remove_all(tmp);
       return 1;
     }
-    YAML::Node summary = YAML::LoadFile(tmp + "/summary.json");
+    json::Value summary = json::Value::parse(slurp(tmp + "/summary.json"));
     fs::remove_all(tmp);
     tmp.clear();
-    if (!summary["lindqvist_total_N"])
+    if (!summary.contains("lindqvist_total_N"))
       throw SceneError(file.error(hull.path + ".ice", "missing: module '" + hull.name +
                                                           "' computes Lindqvist only with an `ice:` block "
                                                           "({thickness: H, ...}, docs/hull.md)"));
-    json::Object o;
+    json::Value o = json::Value::object();
     for (const char* k : kKeys) {
-      if (!summary[k]) throw std::runtime_error(std::string("module '") + hull.name + "' did not report " + k);
-      o.add(k, summary[k].as<double>());
+      if (!summary.contains(k) || !summary[k].is_number())
+        throw std::runtime_error(std::string("module '") + hull.name + "' did not report " + k);
+      o[k] = summary[k].get<double>();
     }
-    std::printf("%s\n", o.str().c_str());
+    std::printf("%s\n", json::text(o).c_str());
     return 0;
   } catch (const std::exception& e) {
     if (!tmp.empty()) fs::remove_all(tmp);

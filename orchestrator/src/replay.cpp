@@ -180,9 +180,11 @@ void Replay::finalize() {
 
 // The report: JSON on stdout, the verdict on stderr.
 int Replay::report() {
-  json::Object o;
-  o.add("module", inst_).add("exec", l_.spec.exec).add("steps", steps_).add("tolerance", opts_.replay_tolerance);
-  o.add("compared", opts_.replay_last_only ? "last step" : "every step");
+  json::Value o = {{"module", inst_},
+                   {"exec", l_.spec.exec},
+                   {"steps", steps_},
+                   {"tolerance", opts_.replay_tolerance},
+                   {"compared", opts_.replay_last_only ? "last step" : "every step"}};
   double worst = 0;
   std::string first_key;
   long long first_step = -1;
@@ -194,15 +196,14 @@ int Replay::report() {
     }
   }
   bool passed = first_step < 0;
-  o.add("passed", passed).add("bitwise", opts_.replay_tolerance == 0).add("max_relative_difference", worst);
-  json::Object blocks_json;
-  for (const auto& [key, d] : differences_) {
-    json::Object b;
-    b.add("max_abs", d.max_abs).add("max_rel", d.max_rel).add("first_step", d.first_step);
-    blocks_json.raw(key, b.str(0));
-  }
-  o.raw("outputs", blocks_json.str(4));
-  std::printf("%s\n", o.str().c_str());
+  o["passed"] = passed;
+  o["bitwise"] = opts_.replay_tolerance == 0;
+  o["max_relative_difference"] = worst;
+  json::Value outputs = json::Value::object();
+  for (const auto& [key, d] : differences_)
+    outputs[key] = {{"max_abs", d.max_abs}, {"max_rel", d.max_rel}, {"first_step", d.first_step}};
+  o["outputs"] = std::move(outputs);
+  std::printf("%s\n", json::text(o).c_str());
   links_.removeSocketDir();
   if (passed) {
     std::fprintf(stderr, "floe replay: module '%s' reproduced %zu recorded outputs over %lld steps (%s)\n",

@@ -13,6 +13,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 namespace floe::test {
 
 Result sh(const std::string& command) {
@@ -46,34 +48,51 @@ std::string readFile(const std::string& path) {
 }
 
 namespace {
-// The values (raw text up to the next ',', '}' or newline) of every "key": in a JSON text.
-std::vector<std::string> jsonValues(const std::string& json, const std::string& key) {
-  std::string quoted = "\"";
-  quoted += key;
-  quoted += '"';
-  std::vector<std::string> out;
-  for (std::size_t p = json.find(quoted); p != std::string::npos; p = json.find(quoted, p + 1)) {
-    std::size_t q = json.find_first_not_of(" \t\r\n", p + quoted.size());
-    if (q == std::string::npos || json[q] != ':') continue;  // a string value, not a key
-    q = json.find_first_not_of(" \t\r\n", q + 1);
-    if (q == std::string::npos) continue;
-    const std::size_t e = json.find_first_of(",}\n", q);
-    out.push_back(json.substr(q, e == std::string::npos ? std::string::npos : e - q));
+
+// The JSON document in `text`: the whole text, or (output with a progress line or a verdict
+// around it) from its first '{' to its last '}'. Throws, showing the text, if there is none.
+nlohmann::json parseJson(const std::string& text) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception&) {
   }
-  return out;
+  const auto a = text.find('{'), b = text.rfind('}');
+  try {
+    if (a != std::string::npos && b != std::string::npos && b > a) return nlohmann::json::parse(text.substr(a, b - a + 1));
+  } catch (const nlohmann::json::exception&) {
+  }
+  throw std::runtime_error("JSON: no JSON object in:\n" + text);
 }
+
+// Every member named `key`, at any depth.
+void collect(const nlohmann::json& v, const std::string& key, std::vector<const nlohmann::json*>& out) {
+  if (v.is_object()) {
+    for (auto it = v.begin(); it != v.end(); ++it) {
+      if (it.key() == key) out.push_back(&it.value());
+      collect(it.value(), key, out);
+    }
+  } else if (v.is_array()) {
+    for (const auto& e : v) collect(e, key, out);
+  }
+}
+
 }  // namespace
 
-bool jsonHas(const std::string& json, const std::string& key) { return !jsonValues(json, key).empty(); }
+bool jsonHas(const std::string& json, const std::string& key) {
+  std::vector<const nlohmann::json*> found;
+  collect(parseJson(json), key, found);
+  return !found.empty();
+}
 
 double jsonNumber(const std::string& json, const std::string& key) {
-  const auto v = jsonValues(json, key);
-  if (v.empty()) throw std::runtime_error("JSON: no key \"" + key + "\" in:\n" + json);
-  if (v.size() > 1) throw std::runtime_error("JSON: key \"" + key + "\" occurs " + std::to_string(v.size()) + " times");
-  char* end = nullptr;
-  const double x = std::strtod(v[0].c_str(), &end);
-  if (end == v[0].c_str()) throw std::runtime_error("JSON: \"" + key + "\" is not a number: " + v[0]);
-  return x;
+  const nlohmann::json doc = parseJson(json);
+  std::vector<const nlohmann::json*> found;
+  collect(doc, key, found);
+  if (found.empty()) throw std::runtime_error("JSON: no key \"" + key + "\" in:\n" + json);
+  if (found.size() > 1)
+    throw std::runtime_error("JSON: key \"" + key + "\" occurs " + std::to_string(found.size()) + " times");
+  if (!found[0]->is_number()) throw std::runtime_error("JSON: \"" + key + "\" is not a number: " + found[0]->dump());
+  return found[0]->get<double>();
 }
 
 void writeFile(const std::string& path, const std::string& text) { std::ofstream(path) << text; }

@@ -21,7 +21,8 @@ std::string source(const std::string& path);  // FLOE_SOURCE_DIR/path
 std::string tempDir(const std::string& tag);
 std::string readFile(const std::string& path);
 void writeFile(const std::string& path, const std::string& text);
-// The number under "key" in a JSON text (summary.json, --describe, floe lindqvist). Throws,
+// The number under "key", at any depth, in a JSON text (summary.json, --describe, floe lindqvist;
+// parsed with nlohmann::json, also when a line of output stands around the object). Throws,
 // naming the key, when the key is missing, occurs more than once, or holds no number (null).
 double jsonNumber(const std::string& json, const std::string& key);
 bool jsonHas(const std::string& json, const std::string& key);

@@ -134,14 +134,12 @@ TEST_CASE("steady window: a run that ends before it opens gives null keys, regio
   CHECK(r.at("resistance_by_region_N/stem") + r.at("resistance_by_region_N/flanks") ==
         Approx(r.at("time_averaged_ice_resistance_N")).epsilon(1e-12));
   // summary.json: null for the three steady keys; arrays and objects for the others
-  auto members = json::results(r);
-  std::map<std::string, std::string> m(members.begin(), members.end());
-  CHECK(m.at("steady_ice_resistance_N") == "null");
-  CHECK(m.at("steady_ice_resistance_std_N") == "null");
-  CHECK(m.at("steady_window_s") == "null");
-  json::Object o;
-  for (auto& [k, v] : members) o.raw(k, v);
-  YAML::Node y = YAML::Load(o.str());
+  json::Value members = json::results(r);
+  CHECK(members.at("steady_ice_resistance_N").is_null());
+  CHECK(members.at("steady_ice_resistance_std_N").is_null());
+  CHECK(members.at("steady_window_s").is_null());
+  // and as text, read back by an independent parser
+  YAML::Node y = YAML::Load(json::text(members));
   CHECK(y["steady_window_s"].IsNull());
   REQUIRE(y["resistance_by_region_window_s"].IsSequence());
   CHECK(y["resistance_by_region_window_s"].size() == 2);
@@ -179,14 +177,16 @@ TEST_CASE("steady window: a run that ends before it opens gives null keys, regio
 }
 
 TEST_CASE("json::results: arrays from a[i], objects from a/b, numbers as before") {
-  std::map<std::string, double> r{{"x", 1.5}, {"w[1]", 2}, {"w[0]", -1}, {"o/b", 3}, {"o/a", std::nan("")}, {"z", 0.1}};
-  auto m = json::results(r);
-  REQUIRE(m.size() == 4);
-  CHECK(m[0] == std::pair<std::string, std::string>{"o", "{\"a\":null,\"b\":3}"});
-  CHECK(m[1] == std::pair<std::string, std::string>{"w", "[-1,2]"});
-  CHECK(m[2] == std::pair<std::string, std::string>{"x", json::number(1.5)});
-  CHECK(m[3] == std::pair<std::string, std::string>{"z", json::number(0.1)});
+  std::map<std::string, double> r{{"x", 1.5}, {"w[1]", 2}, {"w[0]", -1}, {"o/b", 3}, {"o/a", std::nan("")}, {"z", 0.1},
+                                  {"g[2]", 4}};
+  json::Value m = json::results(r);
+  // the order of the names (a std::map's), each group at its first name's place
+  CHECK(json::text(m, 0) == "{\"g\":[null,null,4],\"o\":{\"a\":null,\"b\":3},\"w\":[-1,2],\"x\":1.5,\"z\":0.1}");
+  CHECK(json::text(json::real(-0.0), 0) == "-0.0");
+  CHECK(json::text(json::real(1e300), 0) == "1e+300");
+  CHECK(json::Value::parse(json::text(m)).at("z").get<double>() == 0.1);  // shortest form, round trip
   CHECK_THROWS_WITH(json::results({{"a", 1}, {"a[0]", 2}}), Catch::Contains("'a'"));
+  CHECK_THROWS_WITH(json::results({{"a/b", 1}, {"a[0]", 2}}), Catch::Contains("'a'"));
 }
 
 TEST_CASE("resistance by region with a parallel midbody: bottom and midbody shares add up", "[hull]") {
