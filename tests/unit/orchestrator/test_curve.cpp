@@ -26,6 +26,16 @@ std::string keyField(const std::string& file, const std::string& key) {
   return text.substr(p, text.find('"', p) - p);
 }
 
+// A module host's key directory: floe's public key from `floe_dir`, and as the pair named
+// `as` the pair `pair` of `pair_dir` (a foreign key, or another module's key).
+void hostKeys(const std::string& dir, const std::string& floe_dir, const std::string& pair_dir,
+              const std::string& pair, const std::string& as) {
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy(floe_dir + "/floe.key", dir + "/floe.key");
+  std::filesystem::copy(pair_dir + "/" + pair + ".key", dir + "/" + as + ".key");
+  std::filesystem::copy(pair_dir + "/" + pair + ".key_secret", dir + "/" + as + ".key_secret");
+}
+
 int mode(const std::string& path) {
   struct stat st {};
   REQUIRE(stat(path.c_str(), &st) == 0);
@@ -112,10 +122,7 @@ TEST_CASE("a keyed endpoint refuses a foreign key, another floe's keys, a plain 
   std::string did_not = "module 'right' (floe-oscillator) did not connect within 4 s (floe refused a connection on " + ep;
 
   SECTION("a module key that is not in the scene's directory") {
-    std::filesystem::create_directories(dir + "/foreign");
-    std::filesystem::copy(dir + "/k/floe.key", dir + "/foreign/floe.key");
-    std::filesystem::copy(dir + "/other/module.key", dir + "/foreign/module.key");
-    std::filesystem::copy(dir + "/other/module.key_secret", dir + "/foreign/module.key_secret");
+    hostKeys(dir + "/foreign", dir + "/k", dir + "/other", "module", "module");
     Result r = handRun(dir, ep, "k", "--keys foreign");
     INFO(r.output);
     CHECK(r.output.find("floe at " + ep + " refused this module's key (foreign/module.key is not one of the module "
@@ -151,10 +158,7 @@ TEST_CASE("a keyed endpoint refuses a foreign key, another floe's keys, a plain 
     CHECK(r.output.find("floe_rc=1") != std::string::npos);
   }
   SECTION("the key of another module of the scene") {
-    std::filesystem::create_directories(dir + "/stolen");
-    std::filesystem::copy(dir + "/k/floe.key", dir + "/stolen/floe.key");
-    std::filesystem::copy(dir + "/k/left.key", dir + "/stolen/right.key");
-    std::filesystem::copy(dir + "/k/left.key_secret", dir + "/stolen/right.key_secret");
+    hostKeys(dir + "/stolen", dir + "/k", dir + "/k", "left", "right");
     Result r = handRun(dir, ep, "k", "--keys stolen");
     INFO(r.output);
     CHECK(r.output.find("module 'right' (floe-oscillator) was refused at HELLO: it presented the key of module "
