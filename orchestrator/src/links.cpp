@@ -129,7 +129,21 @@ void Links::launch(const std::string& only) {
       if (l->exe.empty())
         throw RunError(file_.error(m.path + ".exec", "executable '" + m.exec + "' not found (looked in " +
                                                          searched + ")"));
-      l->child.start(l->exe, {"--connect", endpoint, "--name", m.name, "--scene", scene_.name, "--supervised"});
+      std::vector<std::string> args{"--connect", endpoint, "--name", m.name, "--scene", scene_.name, "--supervised"};
+      if (m.launcher.empty()) {
+        l->child.start(l->exe, args);
+      } else {
+        // The launcher runs the module (it execs it, or supervises it and ends with it): floe
+        // watches and signals the launcher's process.
+        std::string launcher = findExecutable(m.launcher[0], &searched);
+        if (launcher.empty())
+          throw RunError(file_.error(m.path + ".launcher", "executable '" + m.launcher[0] + "' not found (looked in " +
+                                                               searched + ")"));
+        std::vector<std::string> words(m.launcher.begin() + 1, m.launcher.end());
+        words.push_back(l->exe);
+        words.insert(words.end(), args.begin(), args.end());
+        l->child.start(launcher, words);
+      }
     }
     links_.push_back(std::move(l));
   }

@@ -68,6 +68,22 @@ void checkLinkSecurity(const ModuleSpec& ms, const Params& m, const std::vector<
                             " with other security: modules sharing an endpoint share its keys");
 }
 
+// `launcher: [WORD, ...]`: a non-empty list of words (numbers are words too: taskset -c 1).
+std::vector<std::string> readLauncher(const Params& m) {
+  std::vector<std::string> words;
+  if (!m.has("launcher")) return words;
+  m.accept("launcher");
+  const YAML::Node n = m.node()["launcher"];
+  if (!n.IsSequence() || n.size() == 0)
+    throw ConfigError(m.keyPath("launcher"), "must be a non-empty list of words, e.g. [taskset, -c, 1]");
+  for (const auto& w : n) {
+    if (!w.IsScalar() || w.Scalar().empty())
+      throw ConfigError(m.keyPath("launcher"), "must be a non-empty list of words, e.g. [taskset, -c, 1]");
+    words.push_back(w.Scalar());
+  }
+  return words;
+}
+
 FieldRef parseRef(const std::string& s, const std::string& key, const SceneFile& sf) {
   auto slash = s.find('/');
   auto dot = s.rfind('.');
@@ -202,9 +218,12 @@ Scene SceneFile::parse() const {
       ms.keys = m.string("keys", "");
       ms.insecure = m.boolean("insecure", false);
       checkLinkSecurity(ms, m, s.modules);
+      ms.launcher = readLauncher(m);
+      if (!ms.launcher.empty() && !ms.connect.empty())
+        throw ConfigError(m.keyPath("launcher"), "applies to a module floe starts, not to one started by hand (connect:)");
       YAML::Node section(YAML::NodeType::Map);
       for (const std::string& k : m.keys()) {
-        if (k == "exec" || k == "connect" || k == "keys" || k == "insecure") continue;
+        if (k == "exec" || k == "connect" || k == "keys" || k == "insecure" || k == "launcher") continue;
         m.accept(k);  // validated by the module itself
         section[k] = YAML::Clone(m.node()[k]);
       }

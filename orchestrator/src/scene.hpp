@@ -40,6 +40,9 @@ struct ModuleSpec {
   std::string connect;  // non-empty: wait for a module started by hand on this endpoint
   std::string keys;     // non-empty: CURVE on `connect`, admitting the module keys of this directory
   bool insecure = false;  // plain tcp to a non-loopback address, said explicitly
+  // Words put before the module's command line when floe starts it (taskset -c 1, srun -n 1,
+  // numactl ...): the first is an executable, found as exec is.
+  std::vector<std::string> launcher;
   std::string section;  // the module's own keys as YAML text
   std::string path;     // "modules.<name>"
 };

@@ -178,3 +178,38 @@ TEST_CASE("--set overrides any key and is validated like the file", "[scene]") {
   CHECK(index.status == 1);
   CHECK(index.output.find("not an index") != std::string::npos);
 }
+
+TEST_CASE("a launcher starts the module (taskset, srun, numactl): the run equals the plain one", "[scene]") {
+  std::string dir = tempDir("launcher");
+  // A launcher as a cluster's would be: it records its command line, takes its own two words
+  // (--tag 1) and execs the module.
+  writeFile(dir + "/launch.sh", "#!/bin/sh\necho \"$@\" > " + dir + "/launched.txt\nshift 2\nexec \"$@\"\n");
+  REQUIRE(sh("chmod +x " + dir + "/launch.sh").status == 0);
+  std::string run = bin("floe") + " run " + source("configs/oscillators.yaml") + " --quiet --set time.steps=100 --out ";
+  Result launched = sh(run + dir + "/l --set 'modules.right.launcher=[" + dir + "/launch.sh, --tag, 1]'");
+  INFO(launched.output);
+  REQUIRE(launched.status == 0);
+  const std::string line = readFile(dir + "/launched.txt");
+  CHECK(line.rfind("--tag 1 " + bin("floe-oscillator") + " --connect ipc://", 0) == 0);
+  CHECK(line.find("--name right --scene oscillators --supervised") != std::string::npos);
+  Result plain = sh(run + dir + "/p");
+  REQUIRE(plain.status == 0);
+  for (const char* path : {"/right/u4", "/left/u4"})
+    CHECK(readDataset(dir + "/l/results.h5", path) == readDataset(dir + "/p/results.h5", path));
+  // A real one from util-linux: pinned to CPU 0.
+  CHECK(sh(run + dir + "/t --set 'modules.right.launcher=[taskset, -c, 0]'").status == 0);
+
+  Result missing = sh(run + dir + "/m --set 'modules.right.launcher=[no-such-launcher, -n, 1]'");
+  CHECK(missing.status == 1);
+  CHECK(missing.output.find("modules.right.launcher: executable 'no-such-launcher' not found") != std::string::npos);
+  CHECK(!std::filesystem::exists(dir + "/m"));
+  for (const std::string& bad : {std::string("modules.right.launcher=[]"), std::string("modules.right.launcher=srun")}) {
+    Result r = sh(run + dir + "/b --set '" + bad + "'");
+    INFO(bad << "\n" << r.output);
+    CHECK(r.status == 1);
+    CHECK(r.output.find("modules.right.launcher: must be a non-empty list of words") != std::string::npos);
+  }
+  Result by_hand = sh(run + dir + "/h --set modules.right.connect=tcp://127.0.0.1:5599 --set 'modules.right.launcher=[taskset, -c, 0]'");
+  CHECK(by_hand.status == 1);
+  CHECK(by_hand.output.find("modules.right.launcher: applies to a module floe starts") != std::string::npos);
+}
