@@ -48,6 +48,7 @@ import h5py
 import numpy as np
 import matplotlib
 matplotlib.use("Agg")
+import matplotlib.ticker  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -364,6 +365,9 @@ def cmd_thickness(a):
             lo_, hi_ = min(r["window_means_2s_N"]) / 1e6, max(r["window_means_2s_N"]) / 1e6
             ax.errorbar([r["ice_thickness_m"]], [R], yerr=[[R - lo_], [hi_ - R]], fmt="none", ecolor="C0",
                         capsize=3, lw=0.8, alpha=0.6)
+    for axis in (ax.xaxis, ax.yaxis):
+        axis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
+        axis.set_minor_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
     ax.set_xlabel("ice thickness h [m]")
     ax.set_ylabel("ice resistance [MN]")
     title = f"ship_ice_validation at {v:g} kn (2 layers, dx = h/2): steady window; bars: 2-s window means"
