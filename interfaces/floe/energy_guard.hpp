@@ -48,7 +48,9 @@ class EnergyGuard {
   double workAbs() const { return work_abs_; }  // sum over steps of |dW|: the scale of W's round-off
   double workMax() const { return work_max_; }  // the largest W so far
 
-  // A checkpoint's account (each module keeps its own entry names).
+  // A checkpoint's account (each module keeps its own entry names). Without work_max (a module
+  // whose bound uses W itself, which keeps no largest W): work_max = work.
+  void restore(double e0, double work, double work_abs) { restore(e0, work, work_abs, work); }
   void restore(double e0, double work, double work_abs, double work_max) {
     e0_ = e0;
     work_ = work;

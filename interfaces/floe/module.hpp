@@ -62,6 +62,11 @@ struct MeshDecl {
   bool adopted = false;
 };
 
+// The keys of a scene's module section that are the orchestrator's, not the module's (how the
+// module is started and reached): floe strips them before CONFIGURE, and `--check FILE` accepts
+// them, so that a module never reads them itself.
+inline constexpr const char* kOrchestratorModuleKeys[] = {"exec", "connect", "keys", "insecure", "launcher"};
+
 struct Description {
   std::string kind;                  // module kind, e.g. "pd"
   std::string summary;               // one line for `floe modules`

@@ -6,6 +6,7 @@
 #include <zmq.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <ctime>
@@ -47,12 +48,14 @@ std::string header(const std::string& name, bool secret) {
 }
 
 void writeFile(const std::string& file, const std::string& text, mode_t mode) {
-  if (fs::exists(file)) throw std::runtime_error(file + ": exists (floe keys never overwrites a key)");
-  // Created with its final mode: a secret is never readable by others, not even for a moment.
+  // Created with its final mode (a secret is never readable by others, not even for a moment),
+  // and only if it does not exist (O_EXCL).
   mode_t old = umask(0);
   FILE* f = nullptr;
   int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL, mode);
+  const int err = errno;
   umask(old);
+  if (fd < 0 && err == EEXIST) throw std::runtime_error(file + ": exists (floe keys never overwrites a key)");
   if (fd >= 0) f = fdopen(fd, "w");
   if (!f) throw std::runtime_error(file + ": cannot be written");
   bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();

@@ -417,6 +417,8 @@ int runModuleMain(Module& module, int argc, char** argv) {
     try {
       YAML::Node node = parseYaml(readFile(file), file);
       Params p(node, prefix);
+      for (const char* k : kOrchestratorModuleKeys)  // floe's keys, which floe strips in a run
+        if (p.has(k)) p.accept(k);
       module.configure(p);
       p.finish();
       std::printf("%s: valid\n", file.c_str());

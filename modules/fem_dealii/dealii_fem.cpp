@@ -24,8 +24,6 @@ floe::Description DealiiFem::describe() const {
 }
 
 void DealiiFem::configure(const floe::Params& params) {
-  params.accept("exec");
-  params.accept("connect");
   model_.configure(params);
   degree_ = model_.element_name == "Q2" ? 2 : 1;
   // The default for analysis: dynamic: Newmark alone, central difference where the scene couples

@@ -37,7 +37,6 @@ void CurveGate::start(zmq::socket_t& router) {
   zap_.bind("inproc://zeromq.zap.01");
   if (zmq_socket_monitor(router.handle(), kMonitorEndpoint, kMonitorEvents) != 0)
     throw zmq::error_t();
-  monitoring_ = true;
   thread_ = std::thread([this] { serve(); });
 }
 
@@ -63,7 +62,7 @@ void CurveGate::refused(const std::string& what) {
 void CurveGate::serve() {
   zmq::socket_t monitor(ctx_, zmq::socket_type::pair);
   monitor.set(zmq::sockopt::linger, 0);
-  if (monitoring_) monitor.connect(kMonitorEndpoint);
+  monitor.connect(kMonitorEndpoint);  // start() set the monitor up before this thread
   while (!stop_) {
     zmq::pollitem_t items[2] = {{zap_.handle(), 0, ZMQ_POLLIN, 0}, {monitor.handle(), 0, ZMQ_POLLIN, 0}};
     try {

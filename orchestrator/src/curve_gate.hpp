@@ -41,7 +41,6 @@ class CurveGate {
   zmq::socket_t zap_;
   std::thread thread_;
   std::atomic<bool> stop_{false};
-  bool monitoring_ = false;
   mutable std::mutex mutex_;
   std::string last_refusal_;
 };

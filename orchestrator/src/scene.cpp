@@ -1,11 +1,14 @@
 #include "scene.hpp"
 
+#include <algorithm>
 #include <filesystem>
+#include <iterator>
 #include <set>
 #include <fstream>
 #include <sstream>
 
 #include "floe/curve.hpp"
+#include "floe/module.hpp"
 #include "floe/params.hpp"
 #include "mapping_registry.hpp"
 
@@ -40,7 +43,6 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-// "pd/embedded.force" -> FieldRef
 // A module started by hand: plain tcp only on loopback (or with insecure: true); keys name a
 // directory that floe can serve from; modules sharing an endpoint share its security.
 void checkLinkSecurity(const ModuleSpec& ms, const Params& m, const std::vector<ModuleSpec>& before) {
@@ -84,6 +86,7 @@ std::vector<std::string> readLauncher(const Params& m) {
   return words;
 }
 
+// "pd/embedded.force" -> FieldRef
 FieldRef parseRef(const std::string& s, const std::string& key, const SceneFile& sf) {
   auto slash = s.find('/');
   auto dot = s.rfind('.');
@@ -223,7 +226,9 @@ Scene SceneFile::parse() const {
         throw ConfigError(m.keyPath("launcher"), "applies to a module floe starts, not to one started by hand (connect:)");
       YAML::Node section(YAML::NodeType::Map);
       for (const std::string& k : m.keys()) {
-        if (k == "exec" || k == "connect" || k == "keys" || k == "insecure" || k == "launcher") continue;
+        if (std::find_if(std::begin(kOrchestratorModuleKeys), std::end(kOrchestratorModuleKeys),
+                         [&](const char* o) { return k == o; }) != std::end(kOrchestratorModuleKeys))
+          continue;
         m.accept(k);  // validated by the module itself
         section[k] = YAML::Clone(m.node()[k]);
       }

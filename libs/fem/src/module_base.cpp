@@ -82,8 +82,6 @@ void checkCheckpointDt(const std::string& kind, const std::string& path, double 
 floe::Description FemModuleBase::describe() const { return femDescription(kind(), summaryLine()); }
 
 void FemModuleBase::configure(const floe::Params& params) {
-  params.accept("exec");
-  params.accept("connect");
   model_.configure(params);
   guard_.read(params);
   params.finish();
@@ -357,12 +355,10 @@ void FemModuleBase::restoreCheckpoint(const std::string& path) {
                                          "time_s", "initial_energy_J", "external_work_abs_J", "unused"});
   kinetic_ = energies.scalar("kinetic_energy_J");
   strain_ = energies.scalar("strain_energy_J");
-
   residual_ = energies.scalar("relative_residual");
   time_ = energies.scalar("time_s");
-  // The largest W so far is not kept: this bound uses W itself.
-  const double work = energies.scalar("external_work_J");
-  guard_.restore(energies.scalar("initial_energy_J"), work, energies.scalar("external_work_abs_J"), work);
+  guard_.restore(energies.scalar("initial_energy_J"), energies.scalar("external_work_J"),
+                 energies.scalar("external_work_abs_J"));
   writer_.restore(r.text("fields"));  // resumed at the next writeOutput
   restoreState(r);
 }

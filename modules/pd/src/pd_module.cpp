@@ -24,7 +24,6 @@ Box readBox(const floe::Params& p, int dim) {
   return box;
 }
 
-using floe::readVector;
 
 std::vector<Box> readBoxes(const floe::Params& p, const std::string& key, int dim) {
   std::vector<Box> out;
@@ -140,7 +139,7 @@ Config parseConfig(const floe::Params& p) {
   c.dx = p.number("dx", floe::Range::positive());
   c.horizon_factor = p.number("horizon_factor", 3.0, floe::Range::closed(1.0, 6.0));
   if (dim == 2) c.thickness = p.number("thickness", floe::Range::positive());
-  if (p.has("origin")) c.origin = readVector(p, "origin", dim);
+  if (p.has("origin")) c.origin = floe::readVector(p, "origin", dim);
 
   const auto m = p.child("material");
   c.youngs_modulus = m.number("youngs_modulus", floe::Range::positive());
@@ -193,9 +192,9 @@ Config parseConfig(const floe::Params& p) {
       c.crack_segments.push_back({a[0], a[1], b[0], b[1]});
     } else {
       CrackPlane pl;
-      pl.origin = readVector(item, "origin", 3);
-      pl.a = readVector(item, "a", 3);
-      pl.b = readVector(item, "b", 3);
+      pl.origin = floe::readVector(item, "origin", 3);
+      pl.a = floe::readVector(item, "a", 3);
+      pl.b = floe::readVector(item, "b", 3);
       c.crack_planes.push_back(pl);
     }
     item.finish();
@@ -205,7 +204,7 @@ Config parseConfig(const floe::Params& p) {
     r.box = readBox(item, dim);
     const std::string type = item.choice("type", {"fixed", "velocity", "displacement"});
     r.type = type == "fixed" ? BcType::Fixed : type == "velocity" ? BcType::Velocity : BcType::Displacement;
-    if (r.type != BcType::Fixed) r.value = readVector(item, "value", dim);
+    if (r.type != BcType::Fixed) r.value = floe::readVector(item, "value", dim);
     r.components = readComponents(item, dim);
     c.boundary.push_back(r);
     item.finish();
@@ -214,7 +213,7 @@ Config parseConfig(const floe::Params& p) {
     for (const auto& item : p.list(key)) {
       VectorRegion r;
       r.box = readBox(item, dim);
-      r.value = readVector(item, "value", dim);
+      r.value = floe::readVector(item, "value", dim);
       (key == "body_force" ? c.body_force : c.initial_velocity).push_back(r);
       item.finish();
     }
@@ -254,8 +253,6 @@ floe::Description PdModule::describe() const {
 }
 
 void PdModule::configure(const floe::Params& params) {
-  params.accept("exec");
-  params.accept("connect");
   cfg_ = parseConfig(params);
   if (params.has("crack_tip")) {
     const auto t = params.child("crack_tip");
@@ -710,9 +707,7 @@ void PdModule::restoreCheckpoint(const std::string& path) {
                                                           "guard_work_abs_J", "guard_floor_J"});
   if (state.scalar("module_dt_s") != dt_) throw std::runtime_error("pd: checkpoint " + path + " was written with another dt");
   steps_ = static_cast<std::uint64_t>(state.integer("module_steps"));
-  // The largest W so far is not kept: floe-pd's bound uses W itself.
-  const double work = state.scalar("guard_work_J");
-  guard_.restore(state.scalar("guard_e0_J"), work, state.scalar("guard_work_abs_J"), work);
+  guard_.restore(state.scalar("guard_e0_J"), state.scalar("guard_work_J"), state.scalar("guard_work_abs_J"));
   guard_floor_ = state.scalar("guard_floor_J");
   writer_.restore(r.text("fields"));  // resumed at the next writeOutput
 }

@@ -26,7 +26,6 @@ struct CrackTipOptions {
   double threshold = 0.35;  // damage threshold
 };
 
-
 // Probe (coupled beam): mean displacement component of the particles in a box, optionally
 // extrapolated linearly along x to a face (from the box and the same box one dx inward).
 struct ProbeOptions {

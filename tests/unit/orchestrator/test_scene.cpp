@@ -209,6 +209,13 @@ TEST_CASE("a launcher starts the module (taskset, srun, numactl): the run equals
     CHECK(r.status == 1);
     CHECK(r.output.find("modules.right.launcher: must be a non-empty list of words") != std::string::npos);
   }
+  // A module's --check takes its scene section as written, floe's keys (exec, launcher, ...)
+  // included: they are floe's, never the module's.
+  writeFile(dir + "/right.yaml", "exec: floe-oscillator\nlauncher: [taskset, -c, 0]\nmasses: 5\nmass: 1.0\n"
+                                 "stiffness: 100.0\norigin: 5.0\nspacing: 1.0\ncouple: start\ncoupling_stiffness: 50.0\n");
+  Result check = sh(bin("floe-oscillator") + " --check " + dir + "/right.yaml");
+  INFO(check.output);
+  CHECK(check.status == 0);
   Result by_hand = sh(run + dir + "/h --set modules.right.connect=tcp://127.0.0.1:5599 --set 'modules.right.launcher=[taskset, -c, 0]'");
   CHECK(by_hand.status == 1);
   CHECK(by_hand.output.find("modules.right.launcher: applies to a module floe starts") != std::string::npos);
