@@ -7,7 +7,7 @@ target_include_directories(floe_catch_main PUBLIC ${CATCH2_INCLUDE_DIR})
 # command, temporary directories, reading summary.json numbers and HDF5 datasets.
 add_library(floe_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/helpers.cpp)
 target_include_directories(floe_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support ${HDF5_INCLUDE_DIRS})
-target_link_libraries(floe_test_support PUBLIC ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json)
+target_link_libraries(floe_test_support PUBLIC floe_interfaces ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json)
 target_compile_definitions(floe_test_support PRIVATE
   FLOE_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}" FLOE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

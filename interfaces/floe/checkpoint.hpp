@@ -9,6 +9,8 @@
 // reads those files through CheckpointLegacy, which names the old array's values in their order.
 #pragma once
 
+#include "floe/h5.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -38,7 +40,7 @@ class CheckpointWriter {
   void commit();
 
  private:
-  long long file_ = -1;
+  h5::Id file_;
   std::string path_, tmp_;
 };
 
@@ -67,8 +69,9 @@ class CheckpointReader {
   const std::string& path() const { return path_; }
 
  private:
-  void read(const std::string& name, void* out, std::size_t n, long long type) const;
-  long long file_ = -1;
+  template <class T>
+  void read(const std::string& name, T* out, std::size_t n) const;
+  h5::Id file_;
   std::string path_;
 };
 

@@ -10,6 +10,8 @@
 // reservation, before the file is touched, and the file stays as its last output left it.
 #pragma once
 
+#include "floe/h5.hpp"
+
 #include <cstdint>
 #include <span>
 #include <string>
@@ -79,7 +81,7 @@ class FieldSeriesWriter {
   std::string filePath() const;  // DIR/<name>_fields.h5 of the open series
 
   bool open_ = false;    // a series is open (its file may be closed between outputs)
-  long long file_ = -1;  // hid_t, while attached
+  h5::Id file_;  // while attached
   std::string dir_, name_, h5_name_;
   Topology topology_ = Topology::Polyvertex;
   std::string mesh_points_, mesh_cells_;

@@ -1,6 +1,7 @@
 #include "floe/checkpoint.hpp"
 #include "floe/write_error.hpp"
 
+#include "floe/h5.hpp"
 #include "floe/hdf5_quiet.hpp"
 
 #include <hdf5.h>
@@ -20,19 +21,12 @@ namespace {
 // Why a write failed, from errno (floe/write_error.hpp).
 std::string ioReason() { return writeErrorReason(errno); }
 
-void writeArray(hid_t file, const std::string& path, const std::string& name, const void* data, std::size_t n,
-                hid_t type) {
+// One named array, without timestamps (equal checkpoints for equal states).
+template <class T>
+void writeArray(hid_t file, const std::string& path, const std::string& name, std::span<const T> values) {
   errno = 0;
-  hsize_t dims[1] = {n};
-  hid_t space = H5Screate_simple(1, dims, nullptr);
-  hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-  H5Pset_obj_track_times(dcpl, 0);
-  hid_t set = H5Dcreate2(file, name.c_str(), type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
-  H5Pclose(dcpl);
-  herr_t st = set < 0 ? -1 : (n ? H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) : 0);
-  if (set >= 0) H5Dclose(set);
-  H5Sclose(space);
-  if (st < 0) throw std::runtime_error("checkpoint " + path + ": cannot write '" + name + "'" + ioReason());
+  if (!h5::writeArray(file, name, values, 1, h5::untimedDatasetCreation()))
+    throw std::runtime_error("checkpoint " + path + ": cannot write '" + name + "'" + ioReason());
 }
 
 }  // namespace
@@ -44,38 +38,34 @@ CheckpointWriter::CheckpointWriter(const std::string& path, const std::string& k
   {
     QuietHdf5 quiet;
     errno = 0;
-    file_ = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    file_ = h5::Id(H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
   }
-  if (file_ < 0) throw std::runtime_error("cannot create checkpoint " + tmp_ + ioReason());
+  if (!file_.valid()) throw std::runtime_error("cannot create checkpoint " + tmp_ + ioReason());
   putText("kind", kind);
 }
 
 CheckpointWriter::~CheckpointWriter() {
-  if (file_ >= 0) {
-    H5Fclose(static_cast<hid_t>(file_));
+  if (file_.valid()) {
+    file_.close();
     std::remove(tmp_.c_str());
   }
 }
 
-void CheckpointWriter::put(const std::string& name, std::span<const double> v) {
-  writeArray(static_cast<hid_t>(file_), path_, name, v.data(), v.size(), H5T_NATIVE_DOUBLE);
-}
+void CheckpointWriter::put(const std::string& name, std::span<const double> v) { writeArray(file_, path_, name, v); }
 void CheckpointWriter::put(const std::string& name, std::span<const std::int64_t> v) {
-  writeArray(static_cast<hid_t>(file_), path_, name, v.data(), v.size(), H5T_NATIVE_INT64);
+  writeArray(file_, path_, name, v);
 }
 void CheckpointWriter::put(const std::string& name, std::span<const std::uint8_t> v) {
-  writeArray(static_cast<hid_t>(file_), path_, name, v.data(), v.size(), H5T_NATIVE_UINT8);
+  writeArray(file_, path_, name, v);
 }
 void CheckpointWriter::putText(const std::string& name, const std::string& text) {
-  writeArray(static_cast<hid_t>(file_), path_, name, text.data(), text.size(), H5T_NATIVE_CHAR);
+  writeArray(file_, path_, name, std::span<const char>(text));
 }
 
 void CheckpointWriter::commit() {
-  if (file_ < 0) return;
+  if (!file_.valid()) return;
   errno = 0;
-  herr_t st = H5Fclose(static_cast<hid_t>(file_));
-  file_ = -1;
-  if (st < 0) {
+  if (file_.close() < 0) {
     std::string why = ioReason();
     std::remove(tmp_.c_str());
     throw std::runtime_error("cannot close checkpoint " + tmp_ + why);
@@ -89,64 +79,48 @@ CheckpointReader::CheckpointReader(const std::string& path, const std::string& k
   if (!std::filesystem::exists(path)) throw std::runtime_error("checkpoint " + path + " does not exist");
   {
     QuietHdf5 quiet;
-    file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    file_ = h5::Id(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   }
-  if (file_ < 0) throw std::runtime_error("checkpoint " + path + " is not a readable HDF5 file");
+  if (!file_.valid()) throw std::runtime_error("checkpoint " + path + " is not a readable HDF5 file");
   std::string k = has("kind") ? text("kind") : "";
   if (k != kind) {
-    H5Fclose(static_cast<hid_t>(file_));
-    file_ = -1;
+    file_.close();
     throw std::runtime_error("checkpoint " + path + " was written by '" + k + "', not '" + kind + "'");
   }
 }
 
-CheckpointReader::~CheckpointReader() {
-  if (file_ >= 0) H5Fclose(static_cast<hid_t>(file_));
-}
+CheckpointReader::~CheckpointReader() = default;
 
-bool CheckpointReader::has(const std::string& name) const {
-  return H5Lexists(static_cast<hid_t>(file_), name.c_str(), H5P_DEFAULT) > 0;
-}
+bool CheckpointReader::has(const std::string& name) const { return h5::exists(file_, name); }
 
 std::size_t CheckpointReader::size(const std::string& name) const {
-  if (!has(name)) throw std::runtime_error("checkpoint " + path_ + " has no entry '" + name + "'");
-  hid_t set = H5Dopen2(static_cast<hid_t>(file_), name.c_str(), H5P_DEFAULT);
-  hid_t space = H5Dget_space(set);
-  hssize_t n = H5Sget_simple_extent_npoints(space);
-  H5Sclose(space);
-  H5Dclose(set);
+  const long long n = has(name) ? h5::valueCount(file_, name) : -1;
+  if (n < 0) throw std::runtime_error("checkpoint " + path_ + " has no entry '" + name + "'");
   return static_cast<std::size_t>(n);
 }
 
 bool CheckpointReader::holdsIntegers(const std::string& name) const {
   if (!has(name)) throw std::runtime_error("checkpoint " + path_ + " has no entry '" + name + "'");
-  hid_t set = H5Dopen2(static_cast<hid_t>(file_), name.c_str(), H5P_DEFAULT);
-  hid_t type = H5Dget_type(set);
-  const bool integers = H5Tget_class(type) == H5T_INTEGER;
-  H5Tclose(type);
-  H5Dclose(set);
-  return integers;
+  return h5::holdsIntegers(file_, name);
 }
 
-void CheckpointReader::read(const std::string& name, void* out, std::size_t n, long long type) const {
+template <class T>
+void CheckpointReader::read(const std::string& name, T* out, std::size_t n) const {
   std::size_t stored = size(name);
   if (stored != n)
     throw std::runtime_error("checkpoint " + path_ + ": '" + name + "' has " + std::to_string(stored) +
                              " values, this run has " + std::to_string(n) + " (another scene or resolution?)");
-  hid_t set = H5Dopen2(static_cast<hid_t>(file_), name.c_str(), H5P_DEFAULT);
-  herr_t st = n ? H5Dread(set, static_cast<hid_t>(type), H5S_ALL, H5S_ALL, H5P_DEFAULT, out) : 0;
-  H5Dclose(set);
-  if (st < 0) throw std::runtime_error("checkpoint " + path_ + ": cannot read '" + name + "'");
+  if (!h5::readInto(file_, name, out, n)) throw std::runtime_error("checkpoint " + path_ + ": cannot read '" + name + "'");
 }
 
 void CheckpointReader::get(const std::string& name, std::span<double> out) const {
-  read(name, out.data(), out.size(), H5T_NATIVE_DOUBLE);
+  read(name, out.data(), out.size());
 }
 void CheckpointReader::get(const std::string& name, std::span<std::int64_t> out) const {
-  read(name, out.data(), out.size(), H5T_NATIVE_INT64);
+  read(name, out.data(), out.size());
 }
 void CheckpointReader::get(const std::string& name, std::span<std::uint8_t> out) const {
-  read(name, out.data(), out.size(), H5T_NATIVE_UINT8);
+  read(name, out.data(), out.size());
 }
 std::vector<double> CheckpointReader::doubles(const std::string& name) const {
   std::vector<double> v(size(name));
@@ -170,7 +144,7 @@ std::int64_t CheckpointReader::integer(const std::string& name) const {
 }
 std::string CheckpointReader::text(const std::string& name) const {
   std::string s(size(name), '\0');
-  read(name, s.data(), s.size(), H5T_NATIVE_CHAR);
+  read(name, s.data(), s.size());
   return s;
 }
 

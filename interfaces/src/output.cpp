@@ -2,6 +2,7 @@
 #include "floe/write_error.hpp"
 
 #include "floe/cells.hpp"
+#include "floe/h5.hpp"
 
 #include <fcntl.h>
 #include <hdf5.h>
@@ -53,54 +54,23 @@ int nodesPerCell(Topology t) {
 // repaired from the checkpointed outputs instead of trusted.
 std::string writingMarker(const std::string& path) { return path + ".writing"; }
 
-// File access for the writer: without HDF5's file lock, so that a reader holding the file
-// open between two outputs (ParaView, h5py) does not make the next output fail. Readers see
-// the file closed and complete between outputs.
-hid_t unlockedAccess() {
-  hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-  H5Pset_file_locking(fapl, 0, 1);
-  return fapl;
-}
+// File access for the writer (h5::unlockedFileAccess): without HDF5's file lock, so that a
+// reader holding the file open between two outputs (ParaView, h5py) does not make the next
+// output fail. Readers see the file closed and complete between outputs.
 
-void ensureGroups(hid_t file, const std::string& path) {
-  // Creates every parent group of a dataset path "/a/b/c".
+// A field file's dataset with its parent groups ("/a/b/c"); a failure names the file (writeFailed).
+template <class T>
+void writeDatasetOrFail(hid_t file, const std::string& file_name, const std::string& path, std::span<const T> v,
+                        int columns) {
+  errno = 0;
   std::size_t pos = 0;
   while ((pos = path.find('/', pos + 1)) != std::string::npos) {
     std::string g = path.substr(0, pos);
-    if (H5Lexists(file, g.c_str(), H5P_DEFAULT) <= 0) {
-      hid_t id = H5Gcreate2(file, g.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-      if (id < 0) throw std::runtime_error("HDF5: cannot create group " + g);
-      H5Gclose(id);
-    }
+    if (!h5::exists(file, g) && !h5::Id(H5Gcreate2(file, g.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)).valid())
+      writeFailed(file_name, "HDF5: cannot create group " + g);
   }
-}
-
-template <class T>
-void write2d(hid_t file, const std::string& path, const T* data, std::size_t rows, int columns, hid_t type) {
-  ensureGroups(file, path);
-  hsize_t dims[2] = {rows, static_cast<hsize_t>(columns)};
-  hid_t space = H5Screate_simple(columns == 1 ? 1 : 2, dims, nullptr);
-  hid_t set = H5Dcreate2(file, path.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (set < 0) {
-    H5Sclose(space);
-    throw std::runtime_error("HDF5: cannot create dataset " + path);
-  }
-  herr_t st = rows ? H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) : 0;
-  H5Dclose(set);
-  H5Sclose(space);
-  if (st < 0) throw std::runtime_error("HDF5: cannot write dataset " + path);
-}
-
-// write2d of a field file's dataset; a failure names the file (writeFailed).
-template <class T>
-void write2dOrFail(hid_t file, const std::string& file_name, const std::string& path, std::span<const T> v,
-                   int columns, hid_t type) {
-  errno = 0;
-  try {
-    write2d(file, path, v.data(), v.size() / columns, columns, type);
-  } catch (const std::exception& e) {
-    writeFailed(file_name, e.what());
-  }
+  if (!h5::writeArray(file, path, v, static_cast<std::size_t>(columns)))
+    writeFailed(file_name, "HDF5: cannot write dataset " + path);
 }
 
 // A file whose superblock (version 0, as H5Fcreate writes it by default) stores an end of file
@@ -124,28 +94,25 @@ bool padToStoredEof(const std::string& path) {
 // Whether field file `path` opens read-only and every output from `steps` and mesh from
 // `meshes` on (those written after the checkpoint, to be dropped) has a readable object header.
 bool laterOutputsReadable(const std::string& path, std::size_t steps, int meshes) {
-  hid_t fapl = unlockedAccess();
-  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl);
-  H5Pclose(fapl);
-  if (f < 0) return false;
+  h5::Id f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, h5::unlockedFileAccess()));
+  if (!f.valid()) return false;
   bool ok = true;
   std::vector<std::string> later;
   for (std::size_t i = steps;; ++i) {
     std::string g = "/step_" + std::to_string(i);
-    if (H5Lexists(f, g.c_str(), H5P_DEFAULT) <= 0) break;
+    if (!h5::exists(f, g)) break;
     later.push_back(g);
   }
-  if (H5Lexists(f, "/mesh", H5P_DEFAULT) > 0)
+  if (h5::exists(f, "/mesh"))
     for (int v = meshes;; ++v) {
       std::string g = "/mesh/" + std::to_string(v);
-      if (H5Lexists(f, g.c_str(), H5P_DEFAULT) <= 0) break;
+      if (!h5::exists(f, g)) break;
       later.push_back(g);
     }
   for (const std::string& g : later) {
     H5O_info_t info;
     ok = ok && H5Oget_info_by_name2(f, g.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT) >= 0;
   }
-  H5Fclose(f);
   return ok;
 }
 
@@ -153,16 +120,13 @@ bool laterOutputsReadable(const std::string& path, std::size_t steps, int meshes
 // replaces it (the repair of a file damaged by a failed write).
 void copyOutputs(const std::string& path, int meshes, std::size_t steps) {
   const std::string tmp = path + ".tmp";
-  hid_t src = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (src < 0) throw std::runtime_error("cannot resume field output: cannot open " + path);
+  h5::Id src(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!src.valid()) throw std::runtime_error("cannot resume field output: cannot open " + path);
   errno = 0;
-  hid_t dst = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (dst < 0) {
-    H5Fclose(src);
+  h5::Id dst(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+  if (!dst.valid())
     throw std::runtime_error("cannot resume field output: cannot create " + tmp + ": " + std::strerror(errno));
-  }
-  hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
-  H5Pset_create_intermediate_group(lcpl, 1);
+  const h5::Id lcpl = h5::intermediateGroups();
   std::vector<std::string> objects;
   for (int v = 0; v < meshes; ++v) objects.push_back("/mesh/" + std::to_string(v));
   for (std::size_t i = 0; i < steps; ++i) objects.push_back("/step_" + std::to_string(i));
@@ -173,13 +137,11 @@ void copyOutputs(const std::string& path, int meshes, std::size_t steps) {
     const std::string top = o.substr(0, o.find('/', 1));
     const bool mesh = top == "/mesh";
     if (mesh && H5Lexists(src, "/mesh", H5P_DEFAULT) == 0) continue;  // (a series without a mesh)
-    if (H5Lexists(src, top.c_str(), H5P_DEFAULT) <= 0 || H5Lexists(src, o.c_str(), H5P_DEFAULT) <= 0 ||
-        H5Ocopy(src, o.c_str(), dst, o.c_str(), H5P_DEFAULT, lcpl) < 0)
+    if (!h5::exists(src, top) || !h5::exists(src, o) || H5Ocopy(src, o.c_str(), dst, o.c_str(), H5P_DEFAULT, lcpl) < 0)
       bad = o;
   }
-  H5Pclose(lcpl);
-  H5Fclose(src);
-  herr_t st = H5Fclose(dst);
+  src.close();
+  const herr_t st = dst.close();
   std::error_code ec;
   if (!bad.empty() || st < 0) {
     std::filesystem::remove(tmp, ec);
@@ -220,11 +182,9 @@ FieldSeriesWriter::Opened FieldSeriesWriter::open(const std::string& dir, const 
   h5_name_ = name + "_fields.h5";
   std::string path = (std::filesystem::path(dir) / h5_name_).string();
   errno = 0;
-  hid_t fapl = unlockedAccess();
   std::ofstream(writingMarker(path)).close();
-  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-  H5Pclose(fapl);
-  if (file_ < 0) writeFailed(path, "cannot create it");
+  file_ = h5::Id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, h5::unlockedFileAccess()));
+  if (!file_.valid()) writeFailed(path, "cannot create it");
   open_ = true;
   steps_.clear();
   pending_.clear();
@@ -238,7 +198,7 @@ FieldSeriesWriter::Opened FieldSeriesWriter::open(const std::string& dir, const 
 std::string FieldSeriesWriter::filePath() const { return (std::filesystem::path(dir_) / h5_name_).string(); }
 
 void FieldSeriesWriter::attach() {
-  if (file_ >= 0) return;
+  if (file_.valid()) return;
   if (!open_) throw std::runtime_error("FieldSeriesWriter: write before open");
   std::string path = filePath();
   errno = 0;
@@ -247,25 +207,21 @@ void FieldSeriesWriter::attach() {
     marker.close();
     if (!marker) writeFailed(writingMarker(path), "cannot create it");
   }
-  hid_t fapl = unlockedAccess();
-  file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl);
-  H5Pclose(fapl);
-  if (file_ < 0) writeFailed(path, "cannot reopen it for the next output");
+  file_ = h5::Id(H5Fopen(path.c_str(), H5F_ACC_RDWR, h5::unlockedFileAccess()));
+  if (!file_.valid()) writeFailed(path, "cannot reopen it for the next output");
 }
 
 void FieldSeriesWriter::detach() {
-  if (file_ < 0) return;
-  const hid_t f = static_cast<hid_t>(file_);
+  if (!file_.valid()) return;
   errno = 0;
   // Flushed first: a flush that fails (disk full) leaves the file as its last complete output
   // left it, apart from links to objects that never reached it (resume() repairs that), where a
   // close that fails half-way may leave a file HDF5 cannot open. It is then not closed.
-  if (H5Fflush(f, H5F_SCOPE_GLOBAL) < 0) {
-    file_ = -1;
+  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) {
+    file_.release();
     writeFailed(filePath(), "HDF5 cannot flush it");
   }
-  herr_t st = H5Fclose(f);
-  file_ = -1;
+  const herr_t st = file_.close();
   const std::string path = filePath();
   if (st < 0) writeFailed(path, "HDF5 cannot close it");
   std::error_code ec;
@@ -339,29 +295,23 @@ void FieldSeriesWriter::resume(const std::string& dir, const std::string& name, 
   damaged = padToStoredEof(path) || damaged;
   if (!damaged) damaged = !laterOutputsReadable(path, steps_.size(), mesh_version_);
   if (!damaged) {
-    hid_t fapl = unlockedAccess();
-    file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl);
-    H5Pclose(fapl);
-    damaged = file_ < 0;
+    file_ = h5::Id(H5Fopen(path.c_str(), H5F_ACC_RDWR, h5::unlockedFileAccess()));
+    damaged = !file_.valid();
   }
   if (!damaged) {
     // Outputs written after the checkpoint are dropped: the restarted run writes them again.
-    hid_t f = static_cast<hid_t>(file_);
     for (std::size_t i = steps_.size();; ++i) {
       std::string g = "/step_" + std::to_string(i);
-      if (H5Lexists(f, g.c_str(), H5P_DEFAULT) <= 0) break;
-      damaged |= H5Ldelete(f, g.c_str(), H5P_DEFAULT) < 0;
+      if (!h5::exists(file_, g)) break;
+      damaged |= H5Ldelete(file_, g.c_str(), H5P_DEFAULT) < 0;
     }
-    if (H5Lexists(f, "/mesh", H5P_DEFAULT) > 0)
+    if (h5::exists(file_, "/mesh"))
       for (int v = mesh_version_;; ++v) {
         std::string g = "/mesh/" + std::to_string(v);
-        if (H5Lexists(f, g.c_str(), H5P_DEFAULT) <= 0) break;
-        damaged |= H5Ldelete(f, g.c_str(), H5P_DEFAULT) < 0;
+        if (!h5::exists(file_, g)) break;
+        damaged |= H5Ldelete(file_, g.c_str(), H5P_DEFAULT) < 0;
       }
-    if (damaged) {
-      H5Fclose(f);
-      file_ = -1;
-    }
+    if (damaged) file_.close();
   }
   if (damaged) copyOutputs(path, mesh_version_, steps_.size());
   open_ = true;
@@ -384,7 +334,7 @@ std::string FieldSeriesWriter::writeDataset(const std::string& path, std::span<c
 void FieldSeriesWriter::reserve(std::uint64_t bytes) {
   const std::string path = filePath();
   int* fd = nullptr;
-  if (H5Fget_vfd_handle(static_cast<hid_t>(file_), H5P_DEFAULT, reinterpret_cast<void**>(&fd)) < 0 || !fd)
+  if (H5Fget_vfd_handle(file_, H5P_DEFAULT, reinterpret_cast<void**>(&fd)) < 0 || !fd)
     return;  // (not the POSIX driver: written without a reservation)
   struct stat st {};
   if (fstat(*fd, &st) != 0) return;
@@ -392,8 +342,7 @@ void FieldSeriesWriter::reserve(std::uint64_t bytes) {
   if (err == 0) return;
   // Nothing of this output was written: the file is closed as it was (HDF5 cuts the part of the
   // reservation that was made on closing it) and stays consistent.
-  H5Fclose(static_cast<hid_t>(file_));
-  file_ = -1;
+  file_.close();
   std::error_code ec;
   std::filesystem::remove(writingMarker(path), ec);
   errno = err;
@@ -422,8 +371,7 @@ void FieldSeriesWriter::writePending() {
     std::visit(
         [&](const auto& v) {
           using T = typename std::decay_t<decltype(v)>::value_type;
-          write2dOrFail(static_cast<hid_t>(file_), file_name, p.path, std::span<const T>(v), p.columns,
-                        std::is_same_v<T, double> ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT64);
+          writeDatasetOrFail(file_, file_name, p.path, std::span<const T>(v), p.columns);
         },
         p.values);
   pending_.clear();
@@ -535,11 +483,10 @@ void FieldSeriesWriter::writeXdmf() const {
 }
 
 void FieldSeriesWriter::close() {
-  if (file_ >= 0 && H5Fclose(static_cast<hid_t>(file_)) >= 0) {
+  if (file_.valid() && file_.close() >= 0) {
     std::error_code ec;
     std::filesystem::remove(writingMarker(filePath()), ec);
   }
-  file_ = -1;
   open_ = false;
   pending_.clear();
   in_step_ = false;

@@ -20,6 +20,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "floe/h5.hpp"
 #include "floe/hdf5_quiet.hpp"
 #include "floe/json.hpp"
 
@@ -87,15 +88,9 @@ std::vector<Grid> readXdmf(const fs::path& path) {
 
 std::vector<double> readDoubles(hid_t file, const std::string& h5name, const std::string& path) {
   floe::QuietHdf5 quiet;
-  hid_t set = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
-  if (set < 0) throw Fail(h5name + ": no dataset " + path);
-  hid_t space = H5Dget_space(set);
-  const hssize_t n = H5Sget_simple_extent_npoints(space);
-  std::vector<double> v(static_cast<std::size_t>(std::max<hssize_t>(n, 0)));
-  const herr_t st = v.empty() ? 0 : H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-  H5Sclose(space);
-  H5Dclose(set);
-  if (st < 0) throw Fail(h5name + ": cannot read " + path);
+  if (floe::h5::valueCount(file, path) < 0) throw Fail(h5name + ": no dataset " + path);
+  std::vector<double> v;
+  if (!floe::h5::readArray(file, path, v)) throw Fail(h5name + ": cannot read " + path);
   return v;
 }
 
@@ -291,30 +286,25 @@ int floesCommand(int argc, char** argv) {
     }
 
     const fs::path h5 = dir / (name + "_fields.h5");
-    hid_t file;
+    floe::h5::Id file;
     {
       floe::QuietHdf5 quiet;
-      file = fs::exists(h5) ? H5Fopen(h5.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT) : -1;
+      if (fs::exists(h5)) file = floe::h5::Id(H5Fopen(h5.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
     }
-    if (file < 0) throw Fail("cannot open " + h5.string());
+    if (!file.valid()) throw Fail("cannot open " + h5.string());
     std::vector<json::Value> entries;
-    try {
-      for (int i : chosen) {
-        const Grid& g = grids[static_cast<std::size_t>(i)];
-        const auto ref = readDoubles(file, h5.string(), g.geometry);
-        const auto label = readDoubles(file, h5.string(), g.floe);
-        auto u = g.displacement.empty() ? std::vector<double>(ref.size(), 0.0)
-                                        : readDoubles(file, h5.string(), g.displacement);
-        if (ref.size() != 3 * label.size() || u.size() != ref.size())
-          throw Fail(h5.string() + ": output " + std::to_string(i) + ": " + std::to_string(label.size()) +
-                     " labels for " + std::to_string(ref.size() / 3) + " points");
-        entries.push_back(stepJson(i, g, ref, u, label, dx, plane));
-      }
-    } catch (...) {
-      H5Fclose(file);
-      throw;
+    for (int i : chosen) {
+      const Grid& g = grids[static_cast<std::size_t>(i)];
+      const auto ref = readDoubles(file, h5.string(), g.geometry);
+      const auto label = readDoubles(file, h5.string(), g.floe);
+      auto u = g.displacement.empty() ? std::vector<double>(ref.size(), 0.0)
+                                      : readDoubles(file, h5.string(), g.displacement);
+      if (ref.size() != 3 * label.size() || u.size() != ref.size())
+        throw Fail(h5.string() + ": output " + std::to_string(i) + ": " + std::to_string(label.size()) +
+                   " labels for " + std::to_string(ref.size() / 3) + " points");
+      entries.push_back(stepJson(i, g, ref, u, label, dx, plane));
     }
-    H5Fclose(file);
+    file.close();
 
     // breaking_length_m comes from floe-pd's finalize (it needs the hull at every output).
     json::Value breaking = nullptr;

@@ -33,42 +33,26 @@ void ResultsFile::create(const std::string& path, const std::string& scene, doub
   part_ = path + ".part";
   broken_ = copy_warned_ = false;
   errno = 0;
-  file_ = H5Fcreate(part_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file_ < 0) failed("cannot create it");
-  hid_t space = H5Screate(H5S_SCALAR);
-  hid_t str = H5Tcopy(H5T_C_S1);
-  H5Tset_size(str, scene.size() + 1);
-  hid_t a = H5Acreate2(file_, "scene", str, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(a, str, scene.c_str());
-  H5Aclose(a);
-  H5Tclose(str);
-  hid_t b = H5Acreate2(file_, "dt", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(b, H5T_NATIVE_DOUBLE, &dt);
-  H5Aclose(b);
-  H5Sclose(space);
+  file_ = h5::Id(H5Fcreate(part_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+  if (!file_.valid()) failed("cannot create it");
+  h5::writeAttribute(file_, "scene", scene);
+  h5::writeAttribute(file_, "dt", dt);
 }
 
-long long ResultsFile::create1d(const std::string& path) {
+h5::Id ResultsFile::create1d(const std::string& path) {
   hsize_t dims[1] = {0}, maxdims[1] = {H5S_UNLIMITED}, chunk[1] = {1024};
-  hid_t space = H5Screate_simple(1, dims, maxdims);
+  const h5::Id space(H5Screate_simple(1, dims, maxdims));
   // Parent groups without timestamps (intermediate groups would carry the creation time).
   for (std::size_t pos = path.find('/', 1); pos != std::string::npos; pos = path.find('/', pos + 1)) {
     std::string g = path.substr(0, pos);
-    if (H5Lexists(file_, g.c_str(), H5P_DEFAULT) > 0) continue;
-    hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
-    H5Pset_obj_track_times(gcpl, 0);
-    hid_t gid = H5Gcreate2(file_, g.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT);
-    H5Pclose(gcpl);
-    if (gid < 0) throw std::runtime_error("results.h5: cannot create group " + g);
-    H5Gclose(gid);
+    if (h5::exists(file_, g)) continue;
+    if (!h5::Id(H5Gcreate2(file_, g.c_str(), H5P_DEFAULT, h5::untimedGroupCreation(), H5P_DEFAULT)).valid())
+      throw std::runtime_error("results.h5: cannot create group " + g);
   }
-  hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  const h5::Id dcpl = h5::untimedDatasetCreation();
   H5Pset_chunk(dcpl, 1, chunk);
-  H5Pset_obj_track_times(dcpl, 0);
-  hid_t set = H5Dcreate2(file_, path.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
-  H5Pclose(dcpl);
-  H5Sclose(space);
-  if (set < 0) throw std::runtime_error("results.h5: cannot create dataset " + path);
+  h5::Id set(H5Dcreate2(file_, path.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT));
+  if (!set.valid()) throw std::runtime_error("results.h5: cannot create dataset " + path);
   return set;
 }
 
@@ -82,22 +66,19 @@ void ResultsFile::columns(const std::vector<std::string>& names) {
   }
 }
 
-void ResultsFile::extend(long long set, const double* v) {
+void ResultsFile::extend(h5::Hid set, const double* v) {
   hsize_t dims[1] = {rows_ + 1};
   errno = 0;
   if (H5Dset_extent(set, dims) < 0) failed("HDF5 cannot extend a dataset to " + std::to_string(rows_ + 1) + " rows");
-  hid_t fs = H5Dget_space(set);
+  const h5::Id fs(H5Dget_space(set));
   hsize_t start[1] = {rows_}, count[1] = {1};
   H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, nullptr, count, nullptr);
-  hid_t ms = H5Screate_simple(1, count, nullptr);
-  herr_t st = H5Dwrite(set, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, v);
-  H5Sclose(ms);
-  H5Sclose(fs);
-  if (st < 0) failed("HDF5 cannot write row " + std::to_string(rows_));
+  const h5::Id ms(H5Screate_simple(1, count, nullptr));
+  if (H5Dwrite(set, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, v) < 0) failed("HDF5 cannot write row " + std::to_string(rows_));
 }
 
 void ResultsFile::append(std::uint64_t step, double time, const std::vector<double>& values) {
-  if (file_ < 0) return;
+  if (!file_.valid()) return;
   double s = static_cast<double>(step);
   extend(sets_[0], &time);
   extend(sets_[1], &s);
@@ -119,7 +100,7 @@ double ResultsFile::wallSeconds() {
 void ResultsFile::flush() { flushFile(true); }
 
 void ResultsFile::flushFile(bool record) {
-  if (file_ < 0) return;
+  if (!file_.valid()) return;
   errno = 0;
   if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) failed("HDF5 cannot flush it");
   if (record && keep_history_) flushes_.push_back(static_cast<double>(rows_));
@@ -175,22 +156,20 @@ void ResultsFile::replay(std::span<const double> history, std::span<const double
 }
 
 void ResultsFile::close() {
-  if (file_ < 0) return;
+  if (!file_.valid()) return;
   std::error_code ec;
   if (broken_) {
     // After a failed write HDF5 cannot close the file (it would flush again, and 1.10 crashes
     // at exit on a file whose close failed: floe calls H5dont_atexit): it is left open, unused.
-    file_ = -1;
+    file_.release();
+    for (h5::Id& s : sets_) s.release();
     sets_.clear();
     std::filesystem::remove(part_, ec);
     return;
   }
-  for (long long s : sets_) H5Dclose(s);
   sets_.clear();
   errno = 0;
-  herr_t st = H5Fclose(file_);
-  file_ = -1;
-  if (st < 0) {
+  if (file_.close() < 0) {
     // Never rename a file whose writes failed into the name of a complete one.
     std::filesystem::remove(part_, ec);
     failed("HDF5 cannot close it");

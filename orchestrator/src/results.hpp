@@ -14,6 +14,8 @@
 // checkpoint writes a file bitwise identical to that of an uninterrupted run.
 #pragma once
 
+#include "floe/h5.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
@@ -50,8 +52,8 @@ class ResultsFile {
   void replay(std::span<const double> history, std::span<const double> flushes);
 
  private:
-  long long create1d(const std::string& path);
-  void extend(long long set, const double* v);
+  h5::Id create1d(const std::string& path);
+  void extend(h5::Hid set, const double* v);
   // H5Fflush, kept in flushes() where `record`, then a copy for readers when one is due.
   void flushFile(bool record);
   void publish(bool force);  // the flushed .part -> results.h5 (tmp + rename)
@@ -61,8 +63,8 @@ class ResultsFile {
   std::string path_, part_;
   bool replaying_ = false, broken_ = false, copy_warned_ = false;
   double last_publish_ = -1e300, publish_cost_ = 0;
-  long long file_ = -1;
-  std::vector<long long> sets_;  // time, step, then one per column
+  h5::Id file_;
+  std::vector<h5::Id> sets_;  // time, step, then one per column
   std::uint64_t rows_ = 0;
   bool keep_history_ = false;
   std::vector<double> history_, flushes_;

@@ -11,6 +11,8 @@
 // Root attributes: scene, dt, steps (the steps recorded).
 #pragma once
 
+#include "floe/h5.hpp"
+
 #include <cstdint>
 #include <span>
 #include <string>
@@ -26,7 +28,7 @@ class TrafficWriter {
   TrafficWriter& operator=(const TrafficWriter&) = delete;
 
   void create(const std::string& path, const std::string& scene, double dt);
-  bool isOpen() const { return file_ >= 0; }
+  bool isOpen() const { return file_.valid(); }
   void setText(const std::string& instance, const std::string& key, const std::string& text);
   void setMesh(const std::string& instance, const std::string& mesh, std::span<const double> points,
                std::span<const std::int64_t> cells, const std::string& cell_type);
@@ -37,9 +39,9 @@ class TrafficWriter {
   void close();
 
  private:
-  struct Set { std::string path; long long id; std::size_t width; };
+  struct Set { std::string path; h5::Id id; std::size_t width; };
   Set& set(const std::string& path, int components, std::size_t n);
-  long long file_ = -1;
+  h5::Id file_;
   std::vector<Set> sets_;
   std::string path_;
 };
@@ -66,7 +68,7 @@ class TrafficReader {
             std::vector<std::int64_t>& cells, std::string& cell_type) const;
 
  private:
-  long long file_ = -1;
+  h5::Id file_;
   std::string path_, scene_;
   double dt_ = 0;
   std::uint64_t steps_ = 0;

@@ -1,4 +1,5 @@
 #include "helpers.hpp"
+#include "floe/h5.hpp"
 
 #include <hdf5.h>
 #include <sys/wait.h>
@@ -98,20 +99,11 @@ double jsonNumber(const std::string& json, const std::string& key) {
 void writeFile(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 std::vector<double> readDataset(const std::string& file, const std::string& path) {
-  hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) throw std::runtime_error("cannot open " + file);
-  hid_t d = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
-  if (d < 0) {
-    H5Fclose(f);
-    throw std::runtime_error("no dataset " + path + " in " + file);
-  }
-  hid_t s = H5Dget_space(d);
-  hssize_t n = H5Sget_simple_extent_npoints(s);
-  std::vector<double> v(static_cast<std::size_t>(n));
-  if (n > 0) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-  H5Sclose(s);
-  H5Dclose(d);
-  H5Fclose(f);
+  const floe::h5::Id f(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!f.valid()) throw std::runtime_error("cannot open " + file);
+  if (floe::h5::valueCount(f, path) < 0) throw std::runtime_error("no dataset " + path + " in " + file);
+  std::vector<double> v;
+  if (!floe::h5::readArray(f, path, v)) throw std::runtime_error("cannot read " + path + " in " + file);
   return v;
 }
 

@@ -2,6 +2,8 @@
 // (every dataset of DIR/<name>_fields.h5 and the XDMF text) and of recorded values.
 #pragma once
 
+#include "floe/h5.hpp"
+
 #include <hdf5.h>
 #include <unistd.h>
 
@@ -19,23 +21,20 @@ namespace cptest {
 // Every dataset of an HDF5 file, path -> raw bytes in the file's stored type.
 inline std::map<std::string, std::vector<unsigned char>> datasets(const std::string& file) {
   std::map<std::string, std::vector<unsigned char>> out;
-  hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return out;
+  const floe::h5::Id f(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!f.valid()) return out;
   struct Ctx { hid_t f; std::map<std::string, std::vector<unsigned char>>* out; } ctx{f, &out};
   H5Ovisit(f, H5_INDEX_NAME, H5_ITER_NATIVE,
            [](hid_t loc, const char* name, const H5O_info_t* info, void* data) -> herr_t {
              if (info->type != H5O_TYPE_DATASET) return 0;
              auto* c = static_cast<Ctx*>(data);
-             hid_t d = H5Dopen2(loc, name, H5P_DEFAULT);
-             hid_t t = H5Dget_type(d);
-             hid_t s = H5Dget_space(d);
+             const floe::h5::Id d(H5Dopen2(loc, name, H5P_DEFAULT));
+             const floe::h5::Id t(H5Dget_type(d));
+             const floe::h5::Id s(H5Dget_space(d));
              const std::size_t n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(s)) * H5Tget_size(t);
              std::vector<unsigned char> bytes(n);
              if (n) H5Dread(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
              (*c->out)[name] = std::move(bytes);
-             H5Sclose(s);
-             H5Tclose(t);
-             H5Dclose(d);
              return 0;
            },
            &ctx
@@ -43,7 +42,6 @@ inline std::map<std::string, std::vector<unsigned char>> datasets(const std::str
            , H5O_INFO_BASIC
 #endif
   );
-  H5Fclose(f);
   return out;
 }
 

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 
+#include "floe/h5.hpp"
 #include "helpers.hpp"
 
 using namespace floe::test;
@@ -21,22 +22,18 @@ std::string oscillators(const std::string& out, const std::string& extra) {
 
 // Changes one recorded value of /<path> (row, column) in traffic.h5.
 void tamper(const std::string& file, const std::string& path, hsize_t row) {
-  hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-  REQUIRE(f >= 0);
-  hid_t d = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
-  REQUIRE(d >= 0);
-  hid_t fs = H5Dget_space(d);
+  const floe::h5::Id f(H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
+  REQUIRE(f.valid());
+  const floe::h5::Id d(H5Dopen2(f, path.c_str(), H5P_DEFAULT));
+  REQUIRE(d.valid());
+  const floe::h5::Id fs(H5Dget_space(d));
   hsize_t start[2] = {row, 0}, count[2] = {1, 1};
   H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, nullptr, count, nullptr);
-  hid_t ms = H5Screate_simple(2, count, nullptr);
+  const floe::h5::Id ms(H5Screate_simple(2, count, nullptr));
   double v = 0;
-  H5Dread(d, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, &v);
+  REQUIRE(H5Dread(d, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, &v) >= 0);
   v = v * (1 + 1e-12) + 1e-300;
-  H5Dwrite(d, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, &v);
-  H5Sclose(ms);
-  H5Sclose(fs);
-  H5Dclose(d);
-  H5Fclose(f);
+  REQUIRE(H5Dwrite(d, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, &v) >= 0);
 }
 
 }  // namespace

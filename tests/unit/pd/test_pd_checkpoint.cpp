@@ -7,8 +7,6 @@
 // fracture). A checkpoint of another resolution is refused.
 #include <catch2/catch.hpp>
 
-#include <hdf5.h>
-
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -147,20 +145,6 @@ bool same(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
-std::vector<double> dataset(const std::string& file, const std::string& name) {
-  hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  REQUIRE(f >= 0);
-  hid_t set = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
-  REQUIRE(set >= 0);
-  hid_t space = H5Dget_space(set);
-  std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
-  H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-  H5Sclose(space);
-  H5Dclose(set);
-  H5Fclose(f);
-  return v;
-}
-
 std::string readText(const std::string& path) {
   std::ifstream in(path);
   std::stringstream ss;
@@ -225,7 +209,8 @@ void checkRestart(const std::string& tag, const Scene& s, std::uint64_t N, std::
     for (const char* f : {"displacement", "damage"}) {
       const std::string name = "/step_" + std::to_string(i) + "/" + f;
       INFO(name);
-      CHECK(same(dataset((root / "a" / "pd_fields.h5").string(), name), dataset((root / "b" / "pd_fields.h5").string(), name)));
+      CHECK(same(floe::test::readDataset((root / "a" / "pd_fields.h5").string(), name),
+                 floe::test::readDataset((root / "b" / "pd_fields.h5").string(), name)));
     }
 }
 

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "floe/h5.hpp"
 #include "helpers.hpp"
 
 using namespace floe::test;
@@ -22,31 +23,18 @@ std::string beam(const std::string& out, const std::string& extra) {
 
 // The HDF5 element class of dataset `path` in `file` (H5T_INTEGER, H5T_FLOAT), and its values.
 H5T_class_t datasetClass(const std::string& file, const std::string& path) {
-  hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  hid_t d = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
-  hid_t t = H5Dget_type(d);
-  H5T_class_t c = H5Tget_class(t);
-  H5Tclose(t);
-  H5Dclose(d);
-  H5Fclose(f);
-  return c;
+  const floe::h5::Id f(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  const floe::h5::Id d(H5Dopen2(f, path.c_str(), H5P_DEFAULT));
+  return H5Tget_class(floe::h5::Id(H5Dget_type(d)));
 }
 
 // Rewrites dataset `path` as doubles, as a recording made before protocol version 2 stored it.
 void rewriteAsDoubles(const std::string& file, const std::string& path) {
-  hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-  hid_t d = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
-  hid_t s = H5Dget_space(d);
-  std::vector<std::int64_t> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s)));
-  H5Dread(d, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-  H5Dclose(d);
+  const floe::h5::Id f(H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
+  std::vector<std::int64_t> v;
+  REQUIRE(floe::h5::readArray(f, path, v));
   H5Ldelete(f, path.c_str(), H5P_DEFAULT);
-  std::vector<double> x(v.begin(), v.end());
-  hid_t nd = H5Dcreate2(f, path.c_str(), H5T_NATIVE_DOUBLE, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  H5Dwrite(nd, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, x.data());
-  H5Dclose(nd);
-  H5Sclose(s);
-  H5Fclose(f);
+  REQUIRE(floe::h5::writeArray(f, path, std::span<const double>(std::vector<double>(v.begin(), v.end()))));
 }
 
 }  // namespace
