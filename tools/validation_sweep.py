@@ -14,6 +14,7 @@ Thickness (run --thickness H at one speed; the exponent against Lindqvist's):
 
     /usr/bin/python3 tools/validation_sweep.py run --speeds 3 --thickness 0.75 --out /tmp/vsweep
     /usr/bin/python3 tools/validation_sweep.py thickness /tmp/vsweep/v3_h0.75 /tmp/validation --out /tmp/vsweep
+    (--previous docs/ship/validation_thickness.json keeps the recorded rows of thicknesses not given)
 
 Plot finished runs (any run directories of configs/ship_ice_validation.yaml, e.g. the shipped
 scene's at 3 kn; --pair REF RUN adds the run-to-run scatter of two runs at one speed):
@@ -331,6 +332,13 @@ def cmd_thickness(a):
                      "broken_bonds": s.get("broken_bonds"), "lindqvist_crushing_bending_N": cb,
                      "lindqvist_total_N": lq["lindqvist_total_N"], "riska_total_N": lq["riska_total_N"],
                      "error_vs_crushing_bending": R / cb - 1})
+    if a.previous:
+        # Rows of runs measured before (their directories may be gone): kept where no run given
+        # here has that thickness, with the directory they were measured in.
+        with open(a.previous) as f:
+            kept = json.load(f)["rows"]
+        given = {r["ice_thickness_m"] for r in rows}
+        rows += [r for r in kept if r["ice_thickness_m"] not in given]
     rows.sort(key=lambda r: r["ice_thickness_m"])
     if len({r["speed_knots"] for r in rows}) != 1:
         sys.exit("the runs are at different speeds")
@@ -344,6 +352,12 @@ def cmd_thickness(a):
         result["lindqvist_exponent_crushing_bending"] = (
             math.log(hi["lindqvist_crushing_bending_N"] / lo["lindqvist_crushing_bending_N"]) / lh)
         result["thicknesses_compared_m"] = [lo["ice_thickness_m"], hi["ice_thickness_m"]]
+    if len(rows) >= 3:
+        # The least-squares slope through every point, beside the end-to-end one.
+        lx = np.log([r["ice_thickness_m"] for r in rows])
+        result["thickness_exponent_fit"] = float(np.polyfit(lx, np.log([r["steady_ice_resistance_N"] for r in rows]), 1)[0])
+        result["lindqvist_exponent_fit"] = float(
+            np.polyfit(lx, np.log([r["lindqvist_crushing_bending_N"] for r in rows]), 1)[0])
     os.makedirs(a.out, exist_ok=True)
     with open(os.path.join(a.out, "validation_thickness.json"), "w") as f:
         json.dump(result, f, indent=1)
@@ -388,6 +402,9 @@ def cmd_thickness(a):
     if "thickness_exponent" in result:
         print(f"\nthickness exponent {result['thickness_exponent']:.3f}; Lindqvist crushing + bending "
               f"{result['lindqvist_exponent_crushing_bending']:.3f}")
+    if "thickness_exponent_fit" in result:
+        print(f"least-squares exponent over all {len(rows)} thicknesses {result['thickness_exponent_fit']:.3f}; "
+              f"Lindqvist {result['lindqvist_exponent_fit']:.3f}")
     print(png)
 
 
@@ -411,6 +428,8 @@ def main():
     t = sub.add_parser("thickness", help="thickness sweep at one speed: log-log exponent, validation_thickness.png")
     t.add_argument("dirs", nargs="+")
     t.add_argument("--out", required=True)
+    t.add_argument("--previous", metavar="JSON",
+                   help="an earlier validation_thickness.json whose rows are kept for the thicknesses not run here")
     for q in (r, p, t):
         q.add_argument("--floe", default=os.path.join(ROOT, "build", "bin", "floe"))
     a = ap.parse_args()

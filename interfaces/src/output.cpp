@@ -4,6 +4,7 @@
 #include "floe/cells.hpp"
 #include "floe/h5.hpp"
 
+#include <fmt/format.h>
 #include <fcntl.h>
 #include <hdf5.h>
 #include <sys/stat.h>
@@ -241,8 +242,7 @@ std::string FieldSeriesWriter::snapshot() const {
     << " " << (mesh_points_.empty() ? "-" : mesh_points_) << " " << (mesh_cells_.empty() ? "-" : mesh_cells_) << "\n"
     << steps_.size() << "\n";
   for (const Step& s : steps_) {
-    char t[40];
-    std::snprintf(t, sizeof t, "%a", s.time);  // exact
+    const std::string t = fmt::format("{:a}", s.time);  // exact
     o << t << " " << (s.points.empty() ? "-" : s.points) << " " << (s.cells.empty() ? "-" : s.cells) << " "
       << s.n_points << " " << s.n_cells << " " << s.attributes.size() << "\n";
     for (const Attribute& a : s.attributes)
@@ -346,12 +346,14 @@ void FieldSeriesWriter::reserve(std::uint64_t bytes) {
   std::error_code ec;
   std::filesystem::remove(writingMarker(path), ec);
   errno = err;
-  char what[160];
+  std::string what;
   if (!steps_.empty())  // from endStep(); a fixed mesh is written before the first output
-    std::snprintf(what, sizeof what, "cannot reserve %llu bytes for output %zu (t = %g s); the file is left as its "
-                  "last output left it", static_cast<unsigned long long>(bytes), steps_.size() - 1, steps_.back().time);
+    what = fmt::format(
+        "cannot reserve {} bytes for output {} (t = {:g} s); the file is left as its "
+        "last output left it",
+        static_cast<unsigned long long>(bytes), steps_.size() - 1, steps_.back().time);
   else
-    std::snprintf(what, sizeof what, "cannot reserve %llu bytes for the mesh", static_cast<unsigned long long>(bytes));
+    what = fmt::format("cannot reserve {} bytes for the mesh", static_cast<unsigned long long>(bytes));
   writeFailed(path, what);
 }
 
@@ -444,8 +446,7 @@ void FieldSeriesWriter::writeXdmf() const {
     int k = nodesPerCell(topology_);
     for (std::size_t i = 0; i < steps_.size(); ++i) {
       const Step& s = steps_[i];
-      char tbuf[32];
-      std::snprintf(tbuf, sizeof tbuf, "%.17g", s.time);
+      const std::string tbuf = fmt::format("{:.17g}", s.time);
       x << "   <Grid Name=\"step_" << i << "\" GridType=\"Uniform\">\n"
         << "    <Time Value=\"" << tbuf << "\"/>\n"
         << "    <Topology TopologyType=\"" << topologyName(topology_) << "\" NumberOfElements=\"" << s.n_cells

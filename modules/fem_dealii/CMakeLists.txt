@@ -17,11 +17,11 @@ target_include_directories(floe_fem_dealii_solver SYSTEM PRIVATE ${DEAL_II_INCLU
 # deal.II's inline templates call into TBB and Trilinos, so the executable links its whole list,
 # with --as-needed: only the libraries it calls directly are recorded, and floe's serial HDF5
 # (floe_interfaces, earlier on the line) is the one its own H5 calls bind to.
-target_link_libraries(floe_fem_dealii_solver PUBLIC floe_fem_core PRIVATE ${DEAL_II_LIBRARIES_RELEASE})
+target_link_libraries(floe_fem_dealii_solver PUBLIC floe_fem_core PRIVATE ${DEAL_II_LIBRARIES_RELEASE} fmt::fmt)
 
 add_library(floe_fem_dealii_core STATIC dealii_fem.cpp)
 target_include_directories(floe_fem_dealii_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(floe_fem_dealii_core PUBLIC floe_fem_dealii_solver floe_fem_core)
+target_link_libraries(floe_fem_dealii_core PUBLIC floe_fem_dealii_solver floe_fem_core PRIVATE fmt::fmt)
 
 add_executable(floe-fem-dealii main.cpp)
 target_link_libraries(floe-fem-dealii PRIVATE floe_fem_dealii_core)

@@ -1,5 +1,6 @@
 #include "dealii_fem.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -112,9 +113,8 @@ void DealiiFem::buildInterface() {
       long long dof[3];
       for (int c = 0; c < 3; ++c) dof[c] = solver_->dofAt(x, c);
       if (dof[0] < 0 || dof[1] < 0 || dof[2] < 0) {
-        char buf[256];
-        std::snprintf(buf, sizeof buf, "fem_dealii: no Q2 support point at (%.9g, %.9g, %.9g) m of interface cell %zu",
-                      x[0], x[1], x[2], e);
+        const std::string buf = fmt::format(
+            "fem_dealii: no Q2 support point at ({:.9g}, {:.9g}, {:.9g}) m of interface cell {}", x[0], x[1], x[2], e);
         throw std::runtime_error(buf);
       }
       auto [it, fresh] = index.try_emplace(static_cast<std::size_t>(dof[0]), static_cast<std::int64_t>(index.size()));
@@ -170,9 +170,9 @@ void DealiiFem::readData(const std::string& mesh, const std::string& field, std:
   for (std::size_t i = 0; i < values.size(); ++i)
     if (!std::isfinite(values[i])) {
       const double* x = &interface_.points[3 * (i / 3)];
-      char buf[256];
-      std::snprintf(buf, sizeof buf, "fem_dealii: input interface.force is not finite (%g) at interface point %zu (%.6g, %.6g, %.6g) m",
-                    values[i], i / 3, x[0], x[1], x[2]);
+      const std::string buf = fmt::format(
+          "fem_dealii: input interface.force is not finite ({:g}) at interface point {} ({:.6g}, {:.6g}, {:.6g}) m",
+          values[i], i / 3, x[0], x[1], x[2]);
       throw std::runtime_error(buf);
     }
   for (std::size_t i = 0; i < values.size(); ++i) fcp_[interface_dof_[i]] = values[i];
@@ -306,16 +306,17 @@ void DealiiFem::power(const std::vector<double>& fint, const std::vector<double>
 // the round-off of the work sum and floe-fem's one-step floor, holds for a stable run.
 void DealiiFem::checkGuards(const floe::StepInfo& step) {
   const double e = kinetic_ + strain_;
-  char buf[512];
+  std::string buf;
   if (!std::isfinite(e) || !std::isfinite(guard_.work())) {
     std::size_t bad = 0;
     while (bad + 1 < u_.size() && std::isfinite(u_[bad]) && std::isfinite(v_[bad])) ++bad;
     const auto x = solver_->dofPoint(bad);
-    std::snprintf(buf, sizeof buf,
-                  "fem_dealii: non-finite state at step %llu (t = %.6g s): dof %zu (u%c) at (%.6g, %.6g, %.6g) m has u = %g, v = %g; "
-                  "loads or coupling forces not finite?",
-                  static_cast<unsigned long long>(step.step), step.time, bad, char('x' + solver_->component()[bad]), x[0],
-                  x[1], x[2], u_[bad], v_[bad]);
+    buf = fmt::format(
+        "fem_dealii: non-finite state at step {} (t = {:.6g} s): dof {} (u{}) at ({:.6g}, {:.6g}, {:.6g}) m has u = "
+        "{:g}, v = {:g}; "
+        "loads or coupling forces not finite?",
+        static_cast<unsigned long long>(step.step), step.time, bad, char('x' + solver_->component()[bad]), x[0], x[1],
+        x[2], u_[bad], v_[bad]);
     throw std::runtime_error(buf);
   }
   floe::fem::checkDisplacementBound(
@@ -335,11 +336,11 @@ void DealiiFem::checkGuards(const floe::StepInfo& step) {
     if (!solver_->constrained()[i] && m[i] > 0) impulse += fext_[i] * fext_[i] / m[i];
   bound += 0.5 * step.dt * step.dt * impulse;
   if (e > bound) {
-    std::snprintf(buf, sizeof buf,
-                  "fem_dealii: energy balance violated at step %llu (t = %.6g s): kinetic + strain energy %.4g J exceeds "
-                  "guard.energy_growth = %g x (initial energy %.4g J + largest work of loads and coupling forces %.4g J)",
-                  static_cast<unsigned long long>(step.step), step.time, e, guard_.energyGrowth(), guard_.e0(),
-                  std::max(guard_.workMax(), 0.0));
+    buf = fmt::format(
+        "fem_dealii: energy balance violated at step {} (t = {:.6g} s): kinetic + strain energy {:.4g} J exceeds "
+        "guard.energy_growth = {:g} x (initial energy {:.4g} J + largest work of loads and coupling forces {:.4g} J)",
+        static_cast<unsigned long long>(step.step), step.time, e, guard_.energyGrowth(), guard_.e0(),
+        std::max(guard_.workMax(), 0.0));
     throw std::runtime_error(buf);
   }
 }
@@ -439,12 +440,11 @@ void DealiiFem::restoreCheckpoint(const std::string& path) {
                                 static_cast<std::int64_t>(model_.mesh.nodeCount()),
                                 static_cast<std::int64_t>(interface_.pointCount())};
   if (!std::equal(shape, shape + 4, mine)) {
-    char buf[384];
-    std::snprintf(buf, sizeof buf,
-                  "fem_dealii: checkpoint %s was written for another model (Q%lld, %lld dofs, %lld nodes, %lld interface "
-                  "nodes); this scene has Q%lld, %lld dofs, %lld nodes, %lld interface nodes",
-                  path.c_str(), (long long)shape[0], (long long)shape[1], (long long)shape[2], (long long)shape[3],
-                  (long long)mine[0], (long long)mine[1], (long long)mine[2], (long long)mine[3]);
+    const std::string buf = fmt::format(
+        "fem_dealii: checkpoint {} was written for another model (Q{}, {} dofs, {} nodes, {} interface "
+        "nodes); this scene has Q{}, {} dofs, {} nodes, {} interface nodes",
+        path.c_str(), (long long)shape[0], (long long)shape[1], (long long)shape[2], (long long)shape[3],
+        (long long)mine[0], (long long)mine[1], (long long)mine[2], (long long)mine[3]);
     throw std::runtime_error(buf);
   }
   floe::fem::checkCheckpointDt("fem_dealii", path, r.scalar("dt"), dt_);

@@ -1,5 +1,6 @@
 #include "dealii_solver.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -220,9 +221,8 @@ void DealiiSolver::build(const floe::fem::Model& model, int degree) {
       const double* x = &mesh.x[3 * nd];
       const std::array<long long, 3> hit = d.find(x);
       if (hit[0] < 0 || hit[1] < 0 || hit[2] < 0) {
-        char buf[256];
-        std::snprintf(buf, sizeof buf, "fem_dealii: floe mesh node %zu at (%.9g, %.9g, %.9g) m has no deal.II vertex", nd,
-                      x[0], x[1], x[2]);
+        const std::string buf = fmt::format(
+            "fem_dealii: floe mesh node {} at ({:.9g}, {:.9g}, {:.9g}) m has no deal.II vertex", nd, x[0], x[1], x[2]);
         throw std::runtime_error(buf);
       }
       for (int c = 0; c < 3; ++c) node_dof_[3 * nd + c] = static_cast<std::size_t>(hit[c]);

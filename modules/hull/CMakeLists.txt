@@ -1,6 +1,6 @@
 add_library(floe_hull_core STATIC hull.cpp mesh.cpp lindqvist.cpp regions.cpp riska.cpp)
 target_include_directories(floe_hull_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(floe_hull_core PUBLIC floe_interfaces)
+target_link_libraries(floe_hull_core PUBLIC floe_interfaces PRIVATE fmt::fmt)
 add_executable(floe-hull main.cpp)
 target_link_libraries(floe-hull PRIVATE floe_hull_core)
 # A tool, not a module (a floe-* executable would be listed by `floe modules`).

@@ -1,5 +1,6 @@
 #include "hull.hpp"
 
+#include <fmt/format.h>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -421,9 +422,8 @@ void Hull::restoreCheckpoint(const std::string& path) {
                              " triangles: restart with the scene the checkpoint was written with");
   const double dt = r.scalar("dt");
   if (dt != dt_) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "hull: checkpoint %s was written with dt = %.17g s; this run has dt = %.17g s",
-                  path.c_str(), dt, dt_);
+    const std::string buf = fmt::format(
+        "hull: checkpoint {} was written with dt = {:.17g} s; this run has dt = {:.17g} s", path.c_str(), dt, dt_);
     throw std::runtime_error(buf);
   }
   steps_done_ = static_cast<std::uint64_t>(shape.integer("steps_done"));

@@ -1,7 +1,7 @@
 # PD: the kernel / material / lattice library (also driven by tests and floe-bench) and the module.
 add_library(floe_pd_core STATIC src/bond_law.cpp src/pd_model.cpp src/pd_kernel.cpp src/pd_module.cpp src/contact.cpp src/short_range.cpp src/floes.cpp src/water_flow.cpp src/sheet_bending.cpp)
 target_include_directories(floe_pd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(floe_pd_core PUBLIC floe_interfaces OpenMP::OpenMP_CXX Eigen3::Eigen)
+target_link_libraries(floe_pd_core PUBLIC floe_interfaces OpenMP::OpenMP_CXX Eigen3::Eigen PRIVATE fmt::fmt)
 # Its FMA contraction: FLOE_FMA_TARGETS in the top-level CMakeLists.txt (the one policy).
 # The bond loop also with -fno-trapping-math: floe never enables a floating-point trap, and
 # without it GCC must predicate the loop's division and surface correction on the failure test

@@ -1,5 +1,6 @@
 #include "loop.hpp"
 
+#include <fmt/format.h>
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>
@@ -34,11 +35,10 @@ void Progress::show(long long done, long long steps, double dt, bool final_line)
   double el = std::chrono::duration<double>(now - start_).count();
   double rate = el > 0 ? static_cast<double>(done - first_) / el : 0;
   double eta = rate > 0 ? (steps - done) / rate : 0;
-  char line[256];
-  std::snprintf(line, sizeof line, "step %lld/%lld  t = %.6g s  %.4g steps/s  ETA %.0f s", done, steps,
-                done * dt, rate, eta);
-  if (tty) std::fprintf(stderr, "\r\033[K%s%s", line, final_line ? "\n" : "");
-  else std::fprintf(stderr, "floe: %s\n", line);
+  const std::string line =
+      fmt::format("step {}/{}  t = {:.6g} s  {:.4g} steps/s  ETA {:.0f} s", done, steps, done * dt, rate, eta);
+  if (tty) std::fprintf(stderr, "\r\033[K%s%s", line.c_str(), final_line ? "\n" : "");
+  else std::fprintf(stderr, "floe: %s\n", line.c_str());
 }
 
 // ---------------------------------------------------------------- output files

@@ -34,11 +34,8 @@ class ModuleFailure : public RunError {
 // write (disk full, file-size limit) removes it and is a RunError naming the file.
 void writeWhole(const std::filesystem::path& path, const std::string& text);
 
-inline std::string fmtTime(double t) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", t);
-  return b;
-}
+// A time in messages: %.6g.
+std::string fmtTime(double t);
 
 // Where the run is: the step under way (-1 before the time loop) and the time step.
 struct RunPosition {

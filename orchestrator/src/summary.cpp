@@ -1,6 +1,8 @@
 #include "summary.hpp"
 #include "floe/write_error.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -13,6 +15,8 @@
 #include "floe/json.hpp"
 
 namespace floe::orch {
+
+std::string fmtTime(double t) { return fmt::format("{:.6g}", t); }
 
 void writeWhole(const std::filesystem::path& path, const std::string& text) {
   errno = 0;

@@ -2,6 +2,7 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include "floe/fem/model.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <unistd.h>
 
@@ -79,9 +80,10 @@ void Model::configure(const Params& p) {
     const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
     const double mem = pages > 0 && page > 0 ? double(pages) * double(page) : 0.0;
     if (mem > 0 && bytes > 0.8 * mem) {
-      char buf[256];
-      std::snprintf(buf, sizeof buf, "the mesh has %.3g elements and %.3g nodes and needs at least %.3g GB of memory; "
-                    "this machine has %.3g GB: use fewer divisions", elements, nodes, bytes / 1e9, mem / 1e9);
+      const std::string buf = fmt::format(
+          "the mesh has {:.3g} elements and {:.3g} nodes and needs at least {:.3g} GB of memory; "
+          "this machine has {:.3g} GB: use fewer divisions",
+          elements, nodes, bytes / 1e9, mem / 1e9);
       m.fail(m.has("boxes") ? "boxes" : "divisions", buf);
     }
   }

@@ -1,5 +1,6 @@
 #include "floe/fem/module_base.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -60,22 +61,20 @@ void checkDisplacementBound(const std::string& kind, const std::vector<double>& 
   for (std::size_t i = 0; i < u.size(); ++i) {
     if (!(std::abs(u[i]) > bound)) continue;
     const auto x = where(i);
-    char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "%s: displacement %g m at step %llu (t = %.6g s), dof %zu (u%c) at (%.6g, %.6g, %.6g) m, is more than "
-                  "10 x the body's size %.4g m: the run went unstable (an implicit FEM coupled explicitly with PD? "
-                  "floe-fem-dealii: solver: central)",
-                  kind.c_str(), u[i], static_cast<unsigned long long>(step.step), step.time, i, char('x' + axis(i)), x[0],
-                  x[1], x[2], bound / 10);
+    const std::string buf = fmt::format(
+        "{}: displacement {:g} m at step {} (t = {:.6g} s), dof {} (u{}) at ({:.6g}, {:.6g}, {:.6g}) m, is more than "
+        "10 x the body's size {:.4g} m: the run went unstable (an implicit FEM coupled explicitly with PD? "
+        "floe-fem-dealii: solver: central)",
+        kind.c_str(), u[i], static_cast<unsigned long long>(step.step), step.time, i, char('x' + axis(i)), x[0], x[1],
+        x[2], bound / 10);
     throw std::runtime_error(buf);
   }
 }
 
 void checkCheckpointDt(const std::string& kind, const std::string& path, double saved_dt, double dt) {
   if (saved_dt == dt) return;
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%s: checkpoint %s was written with dt = %.17g s; this run has dt = %.17g s",
-                kind.c_str(), path.c_str(), saved_dt, dt);
+  const std::string buf = fmt::format("{}: checkpoint {} was written with dt = {:.17g} s; this run has dt = {:.17g} s",
+                                      kind.c_str(), path.c_str(), saved_dt, dt);
   throw std::runtime_error(buf);
 }
 
@@ -114,23 +113,23 @@ void FemModuleBase::beginEnergyMonitor(double dt) {
 void FemModuleBase::checkGuards(const floe::StepInfo& step) {
   const double e = kinetic_ + strain_;
   const int dim = model_.dim;
-  char buf[768];
+  std::string buf;
   if (!std::isfinite(e) || !std::isfinite(guard_.work())) {
     for (std::size_t i = 0; i < model_.ndof; ++i) {
       if (std::isfinite(u_[i]) && std::isfinite(v_[i])) continue;
       const std::size_t n = i / dim;
       const double* x = &model_.mesh.x[3 * n];
-      std::snprintf(buf, sizeof buf,
-                    "%s: non-finite state at step %llu (t = %.6g s): node %zu at (%.6g, %.6g, %.6g) m has u%c = %g, "
-                    "v%c = %g; dt %.6g s vs stable dt %.6g s: dt above the stable limit, or coupling forces too stiff?",
-                    kind().c_str(), static_cast<unsigned long long>(step.step), step.time, n, x[0], x[1], x[2],
-                    char('x' + i % dim), u_[i], char('x' + i % dim), v_[i], step.dt, stableTimeStep());
+      buf = fmt::format(
+          "{}: non-finite state at step {} (t = {:.6g} s): node {} at ({:.6g}, {:.6g}, {:.6g}) m has u{} = {:g}, "
+          "v{} = {:g}; dt {:.6g} s vs stable dt {:.6g} s: dt above the stable limit, or coupling forces too stiff?",
+          kind().c_str(), static_cast<unsigned long long>(step.step), step.time, n, x[0], x[1], x[2],
+          char('x' + i % dim), u_[i], char('x' + i % dim), v_[i], step.dt, stableTimeStep());
       throw std::runtime_error(buf);
     }
     for (std::size_t i = 0; i < model_.ndof; ++i)
       if (!std::isfinite(fcp_[i])) {
-        std::snprintf(buf, sizeof buf, "%s: non-finite coupling force at step %llu on node %zu",
-                      kind().c_str(), static_cast<unsigned long long>(step.step), i / model_.dim);
+        buf = fmt::format("{}: non-finite coupling force at step {} on node {}", kind().c_str(),
+                          static_cast<unsigned long long>(step.step), i / model_.dim);
         throw std::runtime_error(buf);
       }
     // The state is finite but its energy overflows: name the fastest node.
@@ -138,11 +137,11 @@ void FemModuleBase::checkGuards(const floe::StepInfo& step) {
     for (std::size_t i = 0; i < model_.ndof; ++i)
       if (std::abs(v_[i]) > std::abs(v_[worst])) worst = i;
     const double* x = &model_.mesh.x[3 * (worst / dim)];
-    std::snprintf(buf, sizeof buf,
-                  "%s: non-finite energy at step %llu (kinetic %g J, strain %g J, work %g J); fastest node %zu at "
-                  "(%.6g, %.6g, %.6g) m, v%c = %g; dt above the stable limit, or loads too large?",
-                  kind().c_str(), static_cast<unsigned long long>(step.step), kinetic_, strain_, guard_.work(), worst / dim,
-                  x[0], x[1], x[2], char('x' + worst % dim), v_[worst]);
+    buf = fmt::format(
+        "{}: non-finite energy at step {} (kinetic {:g} J, strain {:g} J, work {:g} J); fastest node {} at "
+        "({:.6g}, {:.6g}, {:.6g}) m, v{} = {:g}; dt above the stable limit, or loads too large?",
+        kind().c_str(), static_cast<unsigned long long>(step.step), kinetic_, strain_, guard_.work(), worst / dim, x[0],
+        x[1], x[2], char('x' + worst % dim), v_[worst]);
     throw std::runtime_error(buf);
   }
   checkDisplacementBound(
@@ -168,14 +167,14 @@ void FemModuleBase::checkGuards(const floe::StepInfo& step) {
     if (ei > worst_e) { worst_e = ei; worst = i; }
   }
   const double* x = &model_.mesh.x[3 * (worst / dim)];
-  std::snprintf(buf, sizeof buf,
-                "%s: energy balance violated at step %llu (t = %.6g s): kinetic + strain energy %.4g J exceeds "
-                "guard.energy_growth = %g x (initial energy %.4g J + work of loads and coupling forces %.4g J) + "
-                "%.3g J; node %zu at (%.6g, %.6g, %.6g) m has u%c = %g, v%c = %g; dt %.6g s vs stable dt %.6g s: "
-                "dt above the stable limit, or coupling forces too stiff?",
-                kind().c_str(), static_cast<unsigned long long>(step.step), step.time, e, guard_.energyGrowth(),
-                guard_.e0(), std::max(guard_.work(), 0.0), floor, worst / dim, x[0], x[1], x[2], char('x' + worst % dim), u_[worst],
-                char('x' + worst % dim), v_[worst], step.dt, stableTimeStep());
+  buf = fmt::format(
+      "{}: energy balance violated at step {} (t = {:.6g} s): kinetic + strain energy {:.4g} J exceeds "
+      "guard.energy_growth = {:g} x (initial energy {:.4g} J + work of loads and coupling forces {:.4g} J) + "
+      "{:.3g} J; node {} at ({:.6g}, {:.6g}, {:.6g}) m has u{} = {:g}, v{} = {:g}; dt {:.6g} s vs stable dt {:.6g} s: "
+      "dt above the stable limit, or coupling forces too stiff?",
+      kind().c_str(), static_cast<unsigned long long>(step.step), step.time, e, guard_.energyGrowth(), guard_.e0(),
+      std::max(guard_.work(), 0.0), floor, worst / dim, x[0], x[1], x[2], char('x' + worst % dim), u_[worst],
+      char('x' + worst % dim), v_[worst], step.dt, stableTimeStep());
   throw std::runtime_error(buf);
 }
 
@@ -218,9 +217,10 @@ void FemModuleBase::readData(const std::string& mesh, const std::string& field, 
   for (std::size_t i = 0; i < values.size(); ++i)
     if (!std::isfinite(values[i])) {
       const double* x = &model_.mesh.x[3 * nodes[i / 3]];
-      char buf[256];
-      std::snprintf(buf, sizeof buf, "%s: input interface.force is not finite (%g) at interface point %zu (node %lld at (%.6g, %.6g, %.6g) m)",
-                    kind().c_str(), values[i], i / 3, static_cast<long long>(nodes[i / 3]), x[0], x[1], x[2]);
+      const std::string buf = fmt::format(
+          "{}: input interface.force is not finite ({:g}) at interface point {} (node {} at ({:.6g}, {:.6g}, {:.6g}) "
+          "m)",
+          kind().c_str(), values[i], i / 3, static_cast<long long>(nodes[i / 3]), x[0], x[1], x[2]);
       throw std::runtime_error(buf);
     }
   for (std::size_t i = 0; i < nodes.size(); ++i)
@@ -335,14 +335,13 @@ void FemModuleBase::restoreCheckpoint(const std::string& path) {
                                 static_cast<std::int64_t>(model_.ndof),
                                 static_cast<std::int64_t>(model_.interface_nodes.size())};
   if (!std::equal(shape, shape + 5, mine)) {
-    char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "%s: checkpoint %s was written for another mesh (%lldD, %lld nodes, %lld elements, %lld dofs, %lld "
-                  "interface nodes); this scene's mesh has %lldD, %lld nodes, %lld elements, %lld dofs, %lld interface "
-                  "nodes: restart with the scene the checkpoint was written with",
-                  kind().c_str(), path.c_str(), (long long)shape[0], (long long)shape[1], (long long)shape[2],
-                  (long long)shape[3], (long long)shape[4], (long long)mine[0], (long long)mine[1], (long long)mine[2],
-                  (long long)mine[3], (long long)mine[4]);
+    const std::string buf = fmt::format(
+        "{}: checkpoint {} was written for another mesh ({}D, {} nodes, {} elements, {} dofs, {} "
+        "interface nodes); this scene's mesh has {}D, {} nodes, {} elements, {} dofs, {} interface "
+        "nodes: restart with the scene the checkpoint was written with",
+        kind().c_str(), path.c_str(), (long long)shape[0], (long long)shape[1], (long long)shape[2],
+        (long long)shape[3], (long long)shape[4], (long long)mine[0], (long long)mine[1], (long long)mine[2],
+        (long long)mine[3], (long long)mine[4]);
     throw std::runtime_error(buf);
   }
   checkCheckpointDt(kind(), path, r.scalar("dt"), dt_init_);

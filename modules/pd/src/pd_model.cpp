@@ -1,5 +1,6 @@
 #include "pd_model.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -618,12 +619,13 @@ void Model::restoreState(const floe::CheckpointReader& r, const std::string& pat
   std::vector<std::int64_t> lat;
   for (const std::string& name : kLatticeEntries) lat.push_back(lattice.integer(name));
   auto describe = [](const std::vector<std::int64_t>& l, double dx) {
-    char buf[256];
+    std::string buf;
     if (l.size() < 12) return std::string("an unknown lattice");
-    std::snprintf(buf, sizeof buf, "a %lldD lattice of %lld x %lld x %lld sites with %lld particles (%lld embedded), %lld "
-                  "stencil offsets, %lld prescribed components, solver %s, dx = %.6g m",
-                  (long long)l[0], (long long)l[1], (long long)l[2], (long long)l[3], (long long)l[7], (long long)l[8],
-                  (long long)l[9], (long long)l[10], l[11] ? "adr" : "explicit", dx);
+    buf = fmt::format(
+        "a {}D lattice of {} x {} x {} sites with {} particles ({} embedded), {} "
+        "stencil offsets, {} prescribed components, solver {}, dx = {:.6g} m",
+        (long long)l[0], (long long)l[1], (long long)l[2], (long long)l[3], (long long)l[7], (long long)l[8],
+        (long long)l[9], (long long)l[10], l[11] ? "adr" : "explicit", dx);
     return std::string(buf);
   };
   if (lat != mine || dx != dx_ || delta != delta_)
@@ -631,9 +633,10 @@ void Model::restoreState(const floe::CheckpointReader& r, const std::string& pat
                              "; this scene has " + describe(mine, dx_) +
                              " (another resolution or geometry): restart with the scene that wrote it");
   if (dt != dt_) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "pd: checkpoint %s was written with dt = %.17g s, this run has dt = %.17g s: restart "
-                  "with the same time step", path.c_str(), dt, dt_);
+    const std::string buf = fmt::format(
+        "pd: checkpoint {} was written with dt = {:.17g} s, this run has dt = {:.17g} s: restart "
+        "with the same time step",
+        path.c_str(), dt, dt_);
     throw std::runtime_error(buf);
   }
   static const char* axis[3] = {"x", "y", "z"};

@@ -2,6 +2,7 @@
 
 #include "floe/checkpoint.hpp"
 
+#include <fmt/format.h>
 #include <omp.h>
 #include <unistd.h>
 
@@ -54,17 +55,9 @@ double physicalMemoryBytes() {
   return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
 }
 
-std::string fmtNum(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string fmtNum(double v) { return fmt::format("{:.6g}", v); }
 
-std::string gigabytes(double bytes) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3g GB", bytes / 1e9);
-  return buf;
-}
+std::string gigabytes(double bytes) { return fmt::format("{:.3g} GB", bytes / 1e9); }
 
 // Geometry checks that need no allocation: every particle box holds a lattice site, every
 // boundary box selects particles of some region, and the lattice fits in this machine's memory
@@ -119,8 +112,7 @@ void checkSizes(const floe::Params& p, const Config& c) {
   const double per_site = 8 * words + 9 * 8 + (c.surface_correction ? 6 * 8 : 0) + 8 + 3 + (c.adr ? 4 * 8 : 0) + 4;
   const double bytes = sites * per_site;
   const double mem = physicalMemoryBytes();
-  char n[32];
-  std::snprintf(n, sizeof n, "%.3g", sites);
+  const std::string n = fmt::format("{:.3g}", sites);
   const std::string over = sites >= 4294967296.0 ? " (and more than the 2^32 sites a lattice may have)" : "";
   if (mem > 0 && bytes > 0.8 * mem)
     p.fail("dx", std::string("the particle lattice would have ") + n + " sites and needs about " + gigabytes(bytes) +
@@ -371,15 +363,14 @@ void PdModule::initialize(double dt) {
   ship_.setDt(dt);
   flow_.setDt(dt);
   if (ship_.hullOn() && dt > ship_.stableTimeStep(model_)) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "pd: dt %.6g s is above the contact stable dt %.6g s (contact.csh_factor too large?)",
-                  dt, ship_.stableTimeStep(model_));
+    const std::string buf =
+        fmt::format("pd: dt {:.6g} s is above the contact stable dt {:.6g} s (contact.csh_factor too large?)", dt,
+                    ship_.stableTimeStep(model_));
     throw std::runtime_error(buf);
   }
   if (flow_.on() && dt > flow_.stableTimeStep()) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "pd: dt %.6g s is above the water.flow gravity-wave stable dt %.6g s", dt,
-                  flow_.stableTimeStep());
+    const std::string buf = fmt::format("pd: dt {:.6g} s is above the water.flow gravity-wave stable dt {:.6g} s", dt,
+                                        flow_.stableTimeStep());
     throw std::runtime_error(buf);
   }
   stable_dt_ = stableTimeStep();
@@ -450,9 +441,10 @@ void PdModule::readData(const std::string& mesh, const std::string& field, std::
   for (std::size_t i = 0; i < values.size(); ++i)
     if (!std::isfinite(values[i])) {
       const auto x = model_.position(model_.embeddedSites()[i / 3]);
-      char buf[256];
-      std::snprintf(buf, sizeof buf, "pd: input embedded.displacement is not finite (%g) at embedded point %zu (%.6g, %.6g, %.6g) m, step %llu",
-                    values[i], i / 3, x[0], x[1], x[2], static_cast<unsigned long long>(steps_));
+      const std::string buf = fmt::format(
+          "pd: input embedded.displacement is not finite ({:g}) at embedded point {} ({:.6g}, {:.6g}, {:.6g}) m, step "
+          "{}",
+          values[i], i / 3, x[0], x[1], x[2], static_cast<unsigned long long>(steps_));
       throw std::runtime_error(buf);
     }
   model_.setEmbeddedDisplacement(values.data());
@@ -493,7 +485,7 @@ void PdModule::checkGuards(const floe::StepInfo& step) {
   const auto& s = model_.sums();
   const bool with_strain = cfg_.energy && s.strain_computed;
   const double e = s.kinetic + (with_strain ? s.strain : 0.0);
-  char buf[1024];
+  std::string buf;
   if (!std::isfinite(e)) {
     const auto& sites = model_.particleSites();
     const auto& u = model_.displacement();
@@ -504,12 +496,12 @@ void PdModule::checkGuards(const floe::StepInfo& step) {
       for (int d = 0; d < 3; ++d) bad = bad || !std::isfinite(u[d][g]) || !std::isfinite(v[d][g]);
       if (!bad) continue;
       const auto x = model_.position(g);
-      std::snprintf(buf, sizeof buf,
-                    "pd: non-finite state at step %llu (t = %.6g s): particle %zu at (%.6g, %.6g, %.6g) m has "
-                    "u = (%.3g, %.3g, %.3g), v = (%.3g, %.3g, %.3g); dt %.6g s vs stable dt %.6g s: dt above the "
-                    "stable limit?",
-                    static_cast<unsigned long long>(step.step), step.time, p, x[0], x[1], x[2], u[0][g], u[1][g],
-                    u[2][g], v[0][g], v[1][g], v[2][g], step.dt, stable_dt_);
+      buf = fmt::format(
+          "pd: non-finite state at step {} (t = {:.6g} s): particle {} at ({:.6g}, {:.6g}, {:.6g}) m has "
+          "u = ({:.3g}, {:.3g}, {:.3g}), v = ({:.3g}, {:.3g}, {:.3g}); dt {:.6g} s vs stable dt {:.6g} s: dt above the "
+          "stable limit?",
+          static_cast<unsigned long long>(step.step), step.time, p, x[0], x[1], x[2], u[0][g], u[1][g], u[2][g],
+          v[0][g], v[1][g], v[2][g], step.dt, stable_dt_);
       throw std::runtime_error(buf);
     }
   }
@@ -531,10 +523,10 @@ void PdModule::checkGuards(const floe::StepInfo& step) {
     const std::size_t worst = fastest(vmax);
     const auto& sites = model_.particleSites();
     const auto x = sites.empty() ? std::array<double, 3>{0, 0, 0} : model_.position(sites[worst]);
-    std::snprintf(buf, sizeof buf,
-                  "pd: non-finite energy at step %llu (kinetic %g J, strain %g J); fastest particle %zu at (%.6g, "
-                  "%.6g, %.6g) m, |v| = %g; dt above the stable limit, or loads too large?",
-                  static_cast<unsigned long long>(step.step), s.kinetic, s.strain, worst, x[0], x[1], x[2], vmax);
+    buf = fmt::format(
+        "pd: non-finite energy at step {} (kinetic {:g} J, strain {:g} J); fastest particle {} at ({:.6g}, "
+        "{:.6g}, {:.6g}) m, |v| = {:g}; dt above the stable limit, or loads too large?",
+        static_cast<unsigned long long>(step.step), s.kinetic, s.strain, worst, x[0], x[1], x[2], vmax);
     throw std::runtime_error(buf);
   }
   guard_.addWork(s.work);
@@ -555,18 +547,17 @@ void PdModule::checkGuards(const floe::StepInfo& step) {
     hint += " Hull contact is active (" + std::to_string(ship_.contactPairs()) +
             " pairs): contact stiffness (contact.csh_factor) too high for dt?";
   if (!model_.embeddedSites().empty()) hint += " Or the coupled module's embedded.displacement unstable?";
-  std::snprintf(buf, sizeof buf,
-                "pd: energy balance violated at step %llu (t = %.6g s): %s %.4g J exceeds guard.energy_growth = %g x "
-                "(initial energy %.4g J + work of loads, contact, water, boundaries and coupling %.4g J) + %.3g J: "
-                "the run creates energy; fastest particle %zu at (%.6g, %.6g, %.6g) m, |v| = %.4g m/s; dt %.6g s vs "
-                "stable dt %.6g s: %s",
-                static_cast<unsigned long long>(step.step), step.time,
-                with_strain ? "kinetic + elastic energy"
-                            : (cfg_.energy ? "kinetic energy (strain energy not computed this step)"
-                                           : "kinetic energy (energy: false)"),
-                E, guard_.energyGrowth(),
-                guard_.e0(), std::max(work, 0.0), floor, worst,
-                x[0], x[1], x[2], vmax, step.dt, stable_dt_, hint.c_str());
+  buf = fmt::format(
+      "pd: energy balance violated at step {} (t = {:.6g} s): {} {:.4g} J exceeds guard.energy_growth = {:g} x "
+      "(initial energy {:.4g} J + work of loads, contact, water, boundaries and coupling {:.4g} J) + {:.3g} J: "
+      "the run creates energy; fastest particle {} at ({:.6g}, {:.6g}, {:.6g}) m, |v| = {:.4g} m/s; dt {:.6g} s vs "
+      "stable dt {:.6g} s: {}",
+      static_cast<unsigned long long>(step.step), step.time,
+      with_strain
+          ? "kinetic + elastic energy"
+          : (cfg_.energy ? "kinetic energy (strain energy not computed this step)" : "kinetic energy (energy: false)"),
+      E, guard_.energyGrowth(), guard_.e0(), std::max(work, 0.0), floor, worst, x[0], x[1], x[2], vmax, step.dt,
+      stable_dt_, hint.c_str());
   throw std::runtime_error(buf);
 }
 

@@ -1,6 +1,7 @@
 // Linear potential flow of finite depth under the PD ice sheet (docs/water.md).
 #include "water_flow.hpp"
 
+#include <fmt/format.h>
 #include <unsupported/Eigen/FFT>
 
 #include <algorithm>
@@ -269,11 +270,10 @@ void SurfaceFlow::solve(const Ice& ice, std::vector<double>& x, bool explicit_co
         rn = norm2(r);
         if (rn <= tol) break;
         if (iterations_ >= max_it_ || !std::isfinite(rn)) {
-          char buf[256];
-          std::snprintf(buf, sizeof buf,
-                        "pd: water.flow: the pressure solve did not converge in %d iterations (relative residual %.3g, "
-                        "tolerance %.3g): raise water.flow.max_iterations or the tolerance",
-                        iterations_, rn / scale, tol_);
+          const std::string buf = fmt::format(
+              "pd: water.flow: the pressure solve did not converge in {} iterations (relative residual {:.3g}, "
+              "tolerance {:.3g}): raise water.flow.max_iterations or the tolerance",
+              iterations_, rn / scale, tol_);
           throw std::runtime_error(buf);
         }
         precondition(r, z);
@@ -322,9 +322,8 @@ void SurfaceFlow::restoreState(const floe::CheckpointReader& r, const std::strin
                                   prefix + "_cg_residual", prefix + "_grid_nx", prefix + "_grid_ny"});
   const std::int64_t nx = s.integer(prefix + "_grid_nx"), ny = s.integer(prefix + "_grid_ny");
   if (nx != nx_ || ny != ny_) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "pd: checkpoint's water.flow grid is %lld x %lld cells, this scene's %d x %d",
-                  (long long)nx, (long long)ny, nx_, ny_);
+    const std::string buf = fmt::format("pd: checkpoint's water.flow grid is {} x {} cells, this scene's {} x {}",
+                                        (long long)nx, (long long)ny, nx_, ny_);
     throw std::runtime_error(buf);
   }
   r.get(prefix + "_phi", phi_);
