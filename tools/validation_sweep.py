@@ -377,7 +377,7 @@ def cmd_thickness(a):
         if r["window_means_2s_N"]:
             R = r["steady_ice_resistance_N"] / 1e6
             lo_, hi_ = min(r["window_means_2s_N"]) / 1e6, max(r["window_means_2s_N"]) / 1e6
-            ax.errorbar([r["ice_thickness_m"]], [R], yerr=[[R - lo_], [hi_ - R]], fmt="none", ecolor="C0",
+            ax.errorbar([r["ice_thickness_m"]], [R], yerr=[[max(R - lo_, 0.0)], [max(hi_ - R, 0.0)]], fmt="none", ecolor="C0",
                         capsize=3, lw=0.8, alpha=0.6)
     for axis in (ax.xaxis, ax.yaxis):
         axis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
