@@ -47,6 +47,10 @@ class Id {
 // H5Lexists(loc, path) > 0: false also where a parent of path is missing.
 bool exists(Hid loc, const std::string& path);
 
+// Creates the missing parent groups of path ("/a/b" for "/a/b/c") one by one, with the group
+// creation list gcpl (-1: HDF5's default). Returns the first group it cannot create, or "".
+std::string createParentGroups(Hid loc, const std::string& path, Hid gcpl = -1);
+
 // Property lists: a file access without HDF5's file lock; a link creation that makes the
 // missing parent groups; a dataset or group creation without timestamps (files that are equal
 // for equal contents).
@@ -68,9 +72,10 @@ long long valueCount(Hid loc, const std::string& path);
 std::vector<unsigned long long> extent(Hid dataset);
 
 // A whole dataset converted to T on reading (HDF5 converts integers stored as doubles and the
-// reverse). Returns false, with out left empty, where it is missing or cannot be read.
+// reverse), opened once. Anything but Read::Ok leaves out empty.
+enum class Read { Ok, Missing, Failed };
 template <class T>
-bool readArray(Hid loc, const std::string& path, std::vector<T>& out);
+Read readArray(Hid loc, const std::string& path, std::vector<T>& out);
 // n values into out (n must be the dataset's size): false where it cannot be read.
 template <class T>
 bool readInto(Hid loc, const std::string& path, T* out, std::size_t n);

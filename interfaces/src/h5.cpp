@@ -40,6 +40,16 @@ int Id::close() noexcept {
 
 bool exists(Hid loc, const std::string& path) { return H5Lexists(loc, path.c_str(), H5P_DEFAULT) > 0; }
 
+std::string createParentGroups(Hid loc, const std::string& path, Hid gcpl) {
+  for (std::size_t pos = path.find('/', 1); pos != std::string::npos; pos = path.find('/', pos + 1)) {
+    const std::string g = path.substr(0, pos);
+    if (!exists(loc, g) &&
+        !Id(H5Gcreate2(loc, g.c_str(), H5P_DEFAULT, gcpl < 0 ? H5P_DEFAULT : gcpl, H5P_DEFAULT)).valid())
+      return g;
+  }
+  return "";
+}
+
 Id unlockedFileAccess() {
   Id fapl = propertyList(H5P_FILE_ACCESS);
   H5Pset_file_locking(fapl, 0, 1);
@@ -98,14 +108,17 @@ bool readInto(Hid loc, const std::string& path, T* out, std::size_t n) {
 }
 
 template <class T>
-bool readArray(Hid loc, const std::string& path, std::vector<T>& out) {
+Read readArray(Hid loc, const std::string& path, std::vector<T>& out) {
   out.clear();
-  const long long n = valueCount(loc, path);
-  if (n < 0) return false;
+  const Id set(H5Dopen2(loc, path.c_str(), H5P_DEFAULT));
+  if (!set.valid()) return Read::Missing;
+  const Id space(H5Dget_space(set));
+  const hssize_t n = space.valid() ? H5Sget_simple_extent_npoints(space) : -1;
+  if (n < 0) return Read::Failed;
   out.resize(static_cast<std::size_t>(n));
-  if (readInto(loc, path, out.data(), out.size())) return true;
+  if (n == 0 || H5Dread(set, nativeType<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) >= 0) return Read::Ok;
   out.clear();
-  return false;
+  return Read::Failed;
 }
 
 bool holdsIntegers(Hid loc, const std::string& path) {
@@ -119,8 +132,8 @@ template bool writeArray<double>(Hid, const std::string&, std::span<const double
 template bool writeArray<std::int64_t>(Hid, const std::string&, std::span<const std::int64_t>, std::size_t, Hid, Hid);
 template bool writeArray<std::uint8_t>(Hid, const std::string&, std::span<const std::uint8_t>, std::size_t, Hid, Hid);
 template bool writeArray<char>(Hid, const std::string&, std::span<const char>, std::size_t, Hid, Hid);
-template bool readArray<double>(Hid, const std::string&, std::vector<double>&);
-template bool readArray<std::int64_t>(Hid, const std::string&, std::vector<std::int64_t>&);
+template Read readArray<double>(Hid, const std::string&, std::vector<double>&);
+template Read readArray<std::int64_t>(Hid, const std::string&, std::vector<std::int64_t>&);
 template bool readInto<double>(Hid, const std::string&, double*, std::size_t);
 template bool readInto<std::int64_t>(Hid, const std::string&, std::int64_t*, std::size_t);
 template bool readInto<std::uint8_t>(Hid, const std::string&, std::uint8_t*, std::size_t);

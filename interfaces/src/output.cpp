@@ -64,12 +64,8 @@ template <class T>
 void writeDatasetOrFail(hid_t file, const std::string& file_name, const std::string& path, std::span<const T> v,
                         int columns) {
   errno = 0;
-  std::size_t pos = 0;
-  while ((pos = path.find('/', pos + 1)) != std::string::npos) {
-    std::string g = path.substr(0, pos);
-    if (!h5::exists(file, g) && !h5::Id(H5Gcreate2(file, g.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)).valid())
-      writeFailed(file_name, "HDF5: cannot create group " + g);
-  }
+  if (const std::string g = h5::createParentGroups(file, path); !g.empty())
+    writeFailed(file_name, "HDF5: cannot create group " + g);
   if (!h5::writeArray(file, path, v, static_cast<std::size_t>(columns)))
     writeFailed(file_name, "HDF5: cannot write dataset " + path);
 }

@@ -88,9 +88,9 @@ std::vector<Grid> readXdmf(const fs::path& path) {
 
 std::vector<double> readDoubles(hid_t file, const std::string& h5name, const std::string& path) {
   floe::QuietHdf5 quiet;
-  if (floe::h5::valueCount(file, path) < 0) throw Fail(h5name + ": no dataset " + path);
   std::vector<double> v;
-  if (!floe::h5::readArray(file, path, v)) throw Fail(h5name + ": cannot read " + path);
+  const floe::h5::Read r = floe::h5::readArray(file, path, v);
+  if (r != floe::h5::Read::Ok) throw Fail(h5name + (r == floe::h5::Read::Missing ? ": no dataset " : ": cannot read ") + path);
   return v;
 }
 

@@ -43,12 +43,8 @@ h5::Id ResultsFile::create1d(const std::string& path) {
   hsize_t dims[1] = {0}, maxdims[1] = {H5S_UNLIMITED}, chunk[1] = {1024};
   const h5::Id space(H5Screate_simple(1, dims, maxdims));
   // Parent groups without timestamps (intermediate groups would carry the creation time).
-  for (std::size_t pos = path.find('/', 1); pos != std::string::npos; pos = path.find('/', pos + 1)) {
-    std::string g = path.substr(0, pos);
-    if (h5::exists(file_, g)) continue;
-    if (!h5::Id(H5Gcreate2(file_, g.c_str(), H5P_DEFAULT, h5::untimedGroupCreation(), H5P_DEFAULT)).valid())
-      throw std::runtime_error("results.h5: cannot create group " + g);
-  }
+  if (const std::string g = h5::createParentGroups(file_, path, h5::untimedGroupCreation()); !g.empty())
+    throw std::runtime_error("results.h5: cannot create group " + g);
   const h5::Id dcpl = h5::untimedDatasetCreation();
   H5Pset_chunk(dcpl, 1, chunk);
   h5::Id set(H5Dcreate2(file_, path.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT));

@@ -162,8 +162,9 @@ void TrafficReader::mesh(const std::string& instance, const std::string& mesh, s
   // HDF5 converts on reading: the cells of a recording made before protocol version 2 are
   // doubles (integers exactly, below 2^53) and are read as int64 all the same.
   auto read = [&](const char* name, auto& v) {
-    if (h5::valueCount(g, name) < 0) throw std::runtime_error(path_ + ": no " + base + "/" + name);
-    if (!h5::readArray(g, name, v)) throw std::runtime_error(path_ + ": cannot read " + base + "/" + name);
+    const h5::Read r = h5::readArray(g, name, v);
+    if (r != h5::Read::Ok)
+      throw std::runtime_error(path_ + ": " + (r == h5::Read::Missing ? "no " : "cannot read ") + base + "/" + name);
   };
   read("points", points);
   read("cells", cells);

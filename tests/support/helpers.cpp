@@ -101,9 +101,10 @@ void writeFile(const std::string& path, const std::string& text) { std::ofstream
 std::vector<double> readDataset(const std::string& file, const std::string& path) {
   const floe::h5::Id f(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   if (!f.valid()) throw std::runtime_error("cannot open " + file);
-  if (floe::h5::valueCount(f, path) < 0) throw std::runtime_error("no dataset " + path + " in " + file);
   std::vector<double> v;
-  if (!floe::h5::readArray(f, path, v)) throw std::runtime_error("cannot read " + path + " in " + file);
+  const floe::h5::Read r = floe::h5::readArray(f, path, v);
+  if (r != floe::h5::Read::Ok)
+    throw std::runtime_error((r == floe::h5::Read::Missing ? "no dataset " : "cannot read ") + path + " in " + file);
   return v;
 }
 

@@ -619,14 +619,12 @@ void Model::restoreState(const floe::CheckpointReader& r, const std::string& pat
   std::vector<std::int64_t> lat;
   for (const std::string& name : kLatticeEntries) lat.push_back(lattice.integer(name));
   auto describe = [](const std::vector<std::int64_t>& l, double dx) {
-    std::string buf;
     if (l.size() < 12) return std::string("an unknown lattice");
-    buf = fmt::format(
+    return fmt::format(
         "a {}D lattice of {} x {} x {} sites with {} particles ({} embedded), {} "
         "stencil offsets, {} prescribed components, solver {}, dx = {:.6g} m",
         (long long)l[0], (long long)l[1], (long long)l[2], (long long)l[3], (long long)l[7], (long long)l[8],
         (long long)l[9], (long long)l[10], l[11] ? "adr" : "explicit", dx);
-    return std::string(buf);
   };
   if (lat != mine || dx != dx_ || delta != delta_)
     throw std::runtime_error("pd: checkpoint " + path + " does not fit this model: it holds " + describe(lat, dx) +

@@ -83,6 +83,9 @@ TEST_CASE("h5 arrays and attributes round-trip exactly; a missing one is reporte
     REQUIRE(h5::writeArray(f, "/g/rows", std::span<const double>(d), 3, -1, h5::intermediateGroups()));
     REQUIRE(h5::writeArray(f, "/g/ints", std::span<const std::int64_t>(n)));
     REQUIRE(h5::writeArray(f, "/empty", std::span<const double>()));
+    CHECK(h5::createParentGroups(f, "/p/q/r").empty());  // makes /p and /p/q, not r
+    CHECK(h5::exists(f, "/p/q"));
+    CHECK(!h5::exists(f, "/p/q/r"));
     CHECK(!h5::writeArray(f, "/g/ints", std::span<const std::int64_t>(n)));  // exists already
     h5::writeAttribute(f, "label", std::string("first"));
     h5::writeAttribute(f, "label", std::string("second, longer"));  // replaced
@@ -91,20 +94,20 @@ TEST_CASE("h5 arrays and attributes round-trip exactly; a missing one is reporte
   const h5::Id f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   REQUIRE(f.valid());
   std::vector<double> rows;
-  REQUIRE(h5::readArray(f, "/g/rows", rows));
+  REQUIRE(h5::readArray(f, "/g/rows", rows) == h5::Read::Ok);
   CHECK(rows == d);
   const h5::Id set(H5Dopen2(f, "/g/rows", H5P_DEFAULT));
   CHECK(h5::extent(set) == std::vector<unsigned long long>{2, 3});
   std::vector<std::int64_t> ints;
-  REQUIRE(h5::readArray(f, "/g/ints", ints));
+  REQUIRE(h5::readArray(f, "/g/ints", ints) == h5::Read::Ok);
   CHECK(ints == n);
   CHECK(h5::holdsIntegers(f, "/g/ints"));
   CHECK(!h5::holdsIntegers(f, "/g/rows"));
   std::vector<double> as_doubles;  // converted on reading
-  REQUIRE(h5::readArray(f, "/g/ints", as_doubles));
+  REQUIRE(h5::readArray(f, "/g/ints", as_doubles) == h5::Read::Ok);
   CHECK(as_doubles[0] == -1.0);
   std::vector<double> empty = {1};
-  REQUIRE(h5::readArray(f, "/empty", empty));
+  REQUIRE(h5::readArray(f, "/empty", empty) == h5::Read::Ok);
   CHECK(empty.empty());
   CHECK(h5::valueCount(f, "/g/rows") == 6);
   CHECK(h5::children(f, "/g") == std::vector<std::string>{"ints", "rows"});
@@ -120,7 +123,7 @@ TEST_CASE("h5 arrays and attributes round-trip exactly; a missing one is reporte
     void* data = nullptr;
     H5Eget_auto2(H5E_DEFAULT, &func, &data);
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-    CHECK(!h5::readArray(f, "/g/none", none));
+    CHECK(h5::readArray(f, "/g/none", none) == h5::Read::Missing);
     CHECK(h5::valueCount(f, "/g/none") == -1);
     CHECK(!h5::exists(f, "/missing/rows"));  // a missing parent is "no", not an error
     CHECK(h5::children(f, "/missing").empty());

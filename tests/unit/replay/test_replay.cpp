@@ -32,7 +32,7 @@ H5T_class_t datasetClass(const std::string& file, const std::string& path) {
 void rewriteAsDoubles(const std::string& file, const std::string& path) {
   const floe::h5::Id f(H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
   std::vector<std::int64_t> v;
-  REQUIRE(floe::h5::readArray(f, path, v));
+  REQUIRE(floe::h5::readArray(f, path, v) == floe::h5::Read::Ok);
   H5Ldelete(f, path.c_str(), H5P_DEFAULT);
   REQUIRE(floe::h5::writeArray(f, path, std::span<const double>(std::vector<double>(v.begin(), v.end()))));
 }
