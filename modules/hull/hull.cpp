@@ -9,6 +9,7 @@
 
 #include "floe/cells.hpp"
 #include "floe/checkpoint.hpp"
+#include "floe/vec3.hpp"
 #include "lindqvist.hpp"
 
 namespace floe::hull {
@@ -21,16 +22,15 @@ double LoadStats::stddev() const {
 
 void forceAndMoment(std::span<const double> pts, std::span<const double> f, const std::array<double, 3>& r,
                     std::array<double, 3>& F, std::array<double, 3>& M) {
-  F = {0, 0, 0};
-  M = {0, 0, 0};
+  const Vec3 ref = toVec3(r);
+  Vec3 Fs = Vec3::Zero(), Ms = Vec3::Zero();
   for (std::size_t i = 0; 3 * i + 2 < f.size() && 3 * i + 2 < pts.size(); ++i) {
-    double fx = f[3 * i], fy = f[3 * i + 1], fz = f[3 * i + 2];
-    double x = pts[3 * i] - r[0], y = pts[3 * i + 1] - r[1], z = pts[3 * i + 2] - r[2];
-    F[0] += fx, F[1] += fy, F[2] += fz;
-    M[0] += y * fz - z * fy;
-    M[1] += z * fx - x * fz;
-    M[2] += x * fy - y * fx;
+    const auto fi = vec3At(&f[3 * i]);
+    Fs += fi;
+    Ms += (vec3At(&pts[3 * i]) - ref).cross(fi);
   }
+  F = toArray(Fs);
+  M = toArray(Ms);
 }
 
 namespace {
@@ -72,7 +72,7 @@ HullConfig parseHullConfig(const Params& p) {
   }
   c.start_position = arr3(p.numbers("start_position", {0, 0, 0}, 3));
   c.heading = arr3(p.numbers("heading", {1, 0, 0}, 3));
-  double hn = std::sqrt(c.heading[0] * c.heading[0] + c.heading[1] * c.heading[1] + c.heading[2] * c.heading[2]);
+  const double hn = toVec3(c.heading).norm();
   if (!(hn > 0)) p.fail("heading", "must be a non-zero direction");
   for (double& h : c.heading) h /= hn;
   bool kn = p.has("speed_knots"), ms = p.has("speed_m_per_s");
@@ -243,18 +243,18 @@ void Hull::advance(const StepInfo& step) {
   auto o = originAt(step.time);
   std::array<double, 3> ref{o[0] + c_.moment_reference[0], o[1] + c_.moment_reference[1], o[2] + c_.moment_reference[2]};
   forceAndMoment(pts, force_in_, ref, F_, M_);
-  double mag = std::sqrt(F_[0] * F_[0] + F_[1] * F_[1] + F_[2] * F_[2]);
+  const Vec3 heading = toVec3(c_.heading);
+  const double mag = toVec3(F_).norm();
   double res = 0;  // the resistance of this step (0 without contact)
   std::array<double, kRegionCount> share{};
   if (mag > c_.contact_threshold_N) {
     if (first_contact_step_ < 0) first_contact_step_ = static_cast<std::int64_t>(step.step);
     fx_.add(F_[0]);
-    res = -(F_[0] * c_.heading[0] + F_[1] * c_.heading[1] + F_[2] * c_.heading[2]);
+    res = -toVec3(F_).dot(heading);
     resistance_.add(res);
     // the same resistance vertex by vertex, summed by region
     for (std::size_t i = 0; i < region_.size() && 3 * i + 2 < force_in_.size(); ++i)
-      share[static_cast<int>(region_[i])] -= force_in_[3 * i] * c_.heading[0] + force_in_[3 * i + 1] * c_.heading[1] +
-                                             force_in_[3 * i + 2] * c_.heading[2];
+      share[static_cast<int>(region_[i])] -= vec3At(&force_in_[3 * i]).dot(heading);
   }
   if (first_contact_step_ >= 0) {
     for (int k = 0; k < kRegionCount; ++k) region_all_[k] += share[k];

@@ -1,5 +1,7 @@
 #include "mesh.hpp"
 
+#include "floe/vec3.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -15,19 +17,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 double rad(double d) { return d * kPi / 180.0; }
 
-std::array<double, 3> vtx(const TriMesh& m, std::int64_t i) {
-  return {m.points[3 * i], m.points[3 * i + 1], m.points[3 * i + 2]};
-}
-std::array<double, 3> sub(const std::array<double, 3>& a, const std::array<double, 3>& b) {
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<double, 3>& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-double norm(const std::array<double, 3>& a) { return std::sqrt(dot(a, a)); }
+Vec3 vtx(const TriMesh& m, std::int64_t i) { return vec3At(m.points, i); }
 }  // namespace
 
 // ---------------------------------------------------------------- parametric bow
@@ -175,7 +165,7 @@ double signedVolume(const TriMesh& m) {
   double v = 0;
   for (std::size_t t = 0; t < m.triangleCount(); ++t) {
     auto a = vtx(m, m.triangles[3 * t]), b = vtx(m, m.triangles[3 * t + 1]), c = vtx(m, m.triangles[3 * t + 2]);
-    v += dot(a, cross(b, c)) / 6.0;
+    v += a.dot(b.cross(c)) / 6.0;
   }
   return v;
 }
@@ -213,7 +203,7 @@ MeshCheck checkMesh(const TriMesh& m) {
   for (std::size_t t = 0; t < m.triangleCount(); ++t) {
     const std::int64_t* v = &m.triangles[3 * t];
     auto a = vtx(m, v[0]), b = vtx(m, v[1]), cc = vtx(m, v[2]);
-    double area = 0.5 * norm(cross(sub(b, a), sub(cc, a)));
+    double area = 0.5 * (b - a).cross(cc - a).norm();
     c.area += area;
     if (area <= 1e-12 * diag2 || v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) ++c.degenerate;
     for (int e = 0; e < 3; ++e) {
@@ -341,9 +331,9 @@ void writeStlAscii(const TriMesh& m, const std::string& path, const std::string&
   f << "solid " << solid << "\n";
   for (std::size_t t = 0; t < m.triangleCount(); ++t) {
     auto a = vtx(m, m.triangles[3 * t]), b = vtx(m, m.triangles[3 * t + 1]), c = vtx(m, m.triangles[3 * t + 2]);
-    auto nrm = cross(sub(b, a), sub(c, a));
-    double l = norm(nrm);
-    if (l > 0) nrm = {nrm[0] / l, nrm[1] / l, nrm[2] / l};
+    Vec3 nrm = (b - a).cross(c - a);
+    const double l = nrm.norm();
+    if (l > 0) nrm /= l;
     f << "  facet normal " << nrm[0] << " " << nrm[1] << " " << nrm[2] << "\n    outer loop\n";
     for (auto& p : {a, b, c}) f << "      vertex " << p[0] << " " << p[1] << " " << p[2] << "\n";
     f << "    endloop\n  endfacet\n";
@@ -361,8 +351,8 @@ void writeStlBinary(const TriMesh& m, const std::string& path) {
   f.write(reinterpret_cast<const char*>(&n), 4);
   for (std::size_t t = 0; t < m.triangleCount(); ++t) {
     auto a = vtx(m, m.triangles[3 * t]), b = vtx(m, m.triangles[3 * t + 1]), c = vtx(m, m.triangles[3 * t + 2]);
-    auto nrm = cross(sub(b, a), sub(c, a));
-    double l = norm(nrm);
+    const Vec3 nrm = (b - a).cross(c - a);
+    const double l = nrm.norm();
     float rec[12];
     for (int d = 0; d < 3; ++d) {
       rec[d] = static_cast<float>(l > 0 ? nrm[d] / l : 0.0);

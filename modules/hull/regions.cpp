@@ -7,16 +7,15 @@
 namespace floe::hull {
 
 namespace {
-using V3 = std::array<double, 3>;
-V3 vtx(const TriMesh& m, std::int64_t i) { return {m.points[3 * i], m.points[3 * i + 1], m.points[3 * i + 2]}; }
-double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+using V3 = Vec3;
+V3 vtx(const TriMesh& m, std::int64_t i) { return vec3At(m.points, i); }
 
 // The horizontal unit direction of the heading and the port direction across it (z x d).
-bool horizontalFrame(const V3& heading, V3& d, V3& e) {
+bool horizontalFrame(const std::array<double, 3>& heading, V3& d, V3& e) {
   const double n = std::hypot(heading[0], heading[1]);
   if (!(n > 0)) return false;
-  d = {heading[0] / n, heading[1] / n, 0.0};
-  e = {-d[1], d[0], 0.0};
+  d = V3(heading[0] / n, heading[1] / n, 0.0);
+  e = V3(-d[1], d[0], 0.0);
   return true;
 }
 
@@ -48,7 +47,7 @@ WaterlineGeometry waterlineGeometry(const TriMesh& m, const std::array<double, 3
   V3 d, e;
   if (!horizontalFrame(heading, d, e)) return g;
   std::vector<std::array<double, 2>> sw;  // (along, across) of the waterline's points
-  sectionPoints(m, 0.0, [&](const V3& p) { sw.push_back({dot(p, d), dot(p, e)}); });
+  sectionPoints(m, 0.0, [&](const V3& p) { sw.push_back({p.dot(d), p.dot(e)}); });
   if (sw.empty()) return g;
   double wmax = -1e300, wmin = 1e300, smax = -1e300;
   for (auto& [s, w] : sw) wmax = std::max(wmax, w), wmin = std::min(wmin, w), smax = std::max(smax, s);
@@ -68,7 +67,7 @@ WaterlineGeometry waterlineGeometry(const TriMesh& m, const std::array<double, 3
   return g;
 }
 
-std::vector<std::array<double, 3>> stemLine(const TriMesh& m, const std::array<double, 3>& heading, int levels) {
+std::vector<Vec3> stemLine(const TriMesh& m, const std::array<double, 3>& heading, int levels) {
   std::vector<V3> line;
   V3 d, e;
   if (!horizontalFrame(heading, d, e) || m.vertexCount() == 0 || levels < 1) return line;
@@ -77,25 +76,24 @@ std::vector<std::array<double, 3>> stemLine(const TriMesh& m, const std::array<d
   for (int j = 0; j <= levels; ++j) {
     const double z = j == levels ? zhi : zlo + (zhi - zlo) * double(j) / levels;
     double best = -1e300;
-    V3 fore{};
+    V3 fore = V3::Zero();
     sectionPoints(m, z, [&](const V3& p) {
-      if (dot(p, d) > best) best = dot(p, d), fore = p;
+      if (p.dot(d) > best) best = p.dot(d), fore = p;
     });
     if (best > -1e300) line.push_back(fore);
   }
   return line;
 }
 
-double distanceToPolyline(const std::array<double, 3>& p, const std::vector<std::array<double, 3>>& line) {
+double distanceToPolyline(const Vec3& p, const std::vector<Vec3>& line) {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < line.size(); ++i) {
     const V3& a = line[i];
     const V3& b = i + 1 < line.size() ? line[i + 1] : line[i];
-    const V3 ab{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, ap{p[0] - a[0], p[1] - a[1], p[2] - a[2]};
-    const double L2 = dot(ab, ab);
-    const double s = L2 > 0 ? std::clamp(dot(ap, ab) / L2, 0.0, 1.0) : 0.0;
-    const V3 q{ap[0] - s * ab[0], ap[1] - s * ab[1], ap[2] - s * ab[2]};
-    best = std::min(best, std::sqrt(dot(q, q)));
+    const V3 ab = b - a, ap = p - a;
+    const double L2 = ab.squaredNorm();
+    const double s = L2 > 0 ? std::clamp(ap.dot(ab) / L2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (ap - s * ab).norm());
   }
   return best;
 }
@@ -109,18 +107,16 @@ std::vector<Region> hullRegions(const TriMesh& m, const std::array<double, 3>& h
   const bool has_midbody = wl.ok && wl.parallelLength() > len_tol;
   V3 d{1, 0, 0}, e{0, 1, 0};
   horizontalFrame(heading, d, e);
-  const double hn = std::sqrt(dot(heading, heading));
-  const V3 aft{-heading[0] / hn, -heading[1] / hn, -heading[2] / hn};
+  const V3 aft = -toVec3(heading) / toVec3(heading).norm();
   const double c1 = std::cos(1.0 * 3.14159265358979323846 / 180.0);
   std::vector<char> any_down(nv, 0), all_down(nv, 1);
   for (std::size_t t = 0; t < m.triangleCount(); ++t) {
     const V3 a = vtx(m, m.triangles[3 * t]), b = vtx(m, m.triangles[3 * t + 1]), c = vtx(m, m.triangles[3 * t + 2]);
-    const V3 u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    V3 n{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-    const double nn = std::sqrt(dot(n, n));
+    V3 n = (b - a).cross(c - a);
+    const double nn = n.norm();
     if (!(nn > 0)) continue;
-    for (double& x : n) x /= nn;
-    const bool closing = dot(n, aft) > c1, down = -n[2] > c1;
+    n /= nn;
+    const bool closing = n.dot(aft) > c1, down = -n[2] > c1;
     for (int k = 0; k < 3; ++k) {
       const auto i = static_cast<std::size_t>(m.triangles[3 * t + k]);
       if (closing) continue;
@@ -132,7 +128,7 @@ std::vector<Region> hullRegions(const TriMesh& m, const std::array<double, 3>& h
     const V3 p = vtx(m, static_cast<std::int64_t>(i));
     if (!line.empty() && distanceToPolyline(p, line) <= stem_distance) r[i] = Region::Stem;
     else if (any_down[i] && all_down[i]) r[i] = Region::Bottom;
-    else if (has_midbody && dot(p, d) < wl.full_first_s - len_tol) r[i] = Region::Midbody;
+    else if (has_midbody && p.dot(d) < wl.full_first_s - len_tol) r[i] = Region::Midbody;
   }
   return r;
 }

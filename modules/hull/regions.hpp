@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "floe/vec3.hpp"
 #include "mesh.hpp"
 
 namespace floe::hull {
@@ -36,10 +37,10 @@ WaterlineGeometry waterlineGeometry(const TriMesh& m, const std::array<double, 3
 
 // The stem line: at `levels` + 1 heights evenly from the lowest to the highest vertex, the
 // foremost point (along the heading) of the mesh's horizontal section; ordered by height.
-std::vector<std::array<double, 3>> stemLine(const TriMesh& m, const std::array<double, 3>& heading, int levels = 64);
+std::vector<Vec3> stemLine(const TriMesh& m, const std::array<double, 3>& heading, int levels = 64);
 
 // Distance from p to the polyline.
-double distanceToPolyline(const std::array<double, 3>& p, const std::vector<std::array<double, 3>>& line);
+double distanceToPolyline(const Vec3& p, const std::vector<Vec3>& line);
 
 enum class Region : int { Stem = 0, Flanks = 1, Bottom = 2, Midbody = 3 };
 constexpr int kRegionCount = 4;

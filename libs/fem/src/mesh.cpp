@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "floe/cells.hpp"
+#include "floe/vec3.hpp"
 
 namespace floe::fem {
 
@@ -158,15 +159,13 @@ std::vector<double> faceNodeAreas(const Mesh& m, const Selection& s, double thic
           const double st[3] = {q & 1 ? g : -g, q & 2 ? g : -g, 0};
           double N[cells::kMaxNodes], dN[cells::kMaxNodes][3];
           cells::shape(cells::CellType::Quad4, st, N, dN);
-          double xs[3] = {0, 0, 0}, xt[3] = {0, 0, 0};
+          Vec3 xs = Vec3::Zero(), xt = Vec3::Zero();
           for (int i = 0; i < 4; ++i)
             for (int a = 0; a < 3; ++a) {
               xs[a] += dN[i][0] * p[i][a];
               xt[a] += dN[i][1] * p[i][a];
             }
-          const double nx = xs[1] * xt[2] - xs[2] * xt[1], ny = xs[2] * xt[0] - xs[0] * xt[2],
-                       nz = xs[0] * xt[1] - xs[1] * xt[0];
-          const double dA = std::sqrt(nx * nx + ny * ny + nz * nz);
+          const double dA = xs.cross(xt).norm();
           for (int i = 0; i < 4; ++i) area[en[f[i]]] += N[i] * dA;
         }
       }

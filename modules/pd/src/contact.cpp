@@ -73,28 +73,12 @@ void ShipIce::setup(const Model& m) {
       zw_ = zb + rho_ / water.density * (zt - zb);
     }
   }
-  // Static particle grid by reference position.
-  pcell_ = 2 * dx_;
-  std::size_t cells = 1;
-  for (int d = 0; d < 3; ++d) {
-    pn_[d] = std::max(1, static_cast<int>(std::floor((hi_[d] - lo_[d]) / pcell_)) + 1);
-    cells *= pn_[d];
-  }
-  pstart_.assign(cells + 1, 0);
-  std::vector<std::uint32_t> cell(sites_.size());
-  for (std::size_t k = 0; k < sites_.size(); ++k) {
-    std::size_t id = 0;
-    for (int d = 2; d >= 0; --d) {
-      const int i = std::clamp(static_cast<int>((ref_[d][k] - lo_[d]) / pcell_), 0, pn_[d] - 1);
-      id = id * pn_[d] + i;
-    }
-    cell[k] = static_cast<std::uint32_t>(id);
-    ++pstart_[id + 1];
-  }
-  for (std::size_t i = 0; i < cells; ++i) pstart_[i + 1] += pstart_[i];
-  pitems_.assign(sites_.size(), 0);
-  std::vector<std::uint32_t> fill(pstart_.begin(), pstart_.end() - 1);
-  for (std::size_t k = 0; k < sites_.size(); ++k) pitems_[fill[cell[k]]++] = static_cast<std::uint32_t>(k);
+  // Static particle grid by reference position, cells of 2 dx.
+  const std::array<double, 3> pcell{2 * dx_, 2 * dx_, 2 * dx_};
+  pgrid_.setGeometry(lo_, pcell, CellGrid::cellsCovering(lo_, hi_, pcell[0]));
+  pgrid_.build(sites_.size(), [&](std::size_t k, CellGrid::Extent& a, CellGrid::Extent& b) {
+    for (int d = 0; d < 3; ++d) a[d] = b[d] = pgrid_.cell(d, ref_[d][k]);
+  });
 }
 
 double ShipIce::stableTimeStep(const Model& m) const {
@@ -257,45 +241,27 @@ bool ShipIce::findActiveTriangles(const std::array<double, 3>& ilo, const std::a
   return !act_.empty();
 }
 
-// Grid (CSR tstart_/titems_) of the active triangles, each widened by r, over [glo, ghi].
+// Grid of the active triangles, each widened by r, over [glo, ghi]: cells of max(dx, 0.5 m),
+// widened by 1.5 until there are at most 2e6 of them.
 void ShipIce::buildTriangleGrid(const std::array<double, 3>& glo, const std::array<double, 3>& ghi, double r) {
-  tcell_ = std::max(dx_, 0.5);
+  double h = std::max(dx_, 0.5);
   auto count = [&] {
-    std::size_t c = 1;
-    for (int d = 0; d < 3; ++d) c *= static_cast<std::size_t>(std::floor((ghi[d] - glo[d]) / tcell_)) + 1;
-    return c;
+    const auto n = CellGrid::cellsCovering(glo, ghi, h);
+    return static_cast<std::size_t>(n[0]) * n[1] * n[2];
   };
-  while (count() > 2000000) tcell_ *= 1.5;
-  std::size_t cells = 1;
-  for (int d = 0; d < 3; ++d) {
-    tgn_[d] = static_cast<int>(std::floor((ghi[d] - glo[d]) / tcell_)) + 1;
-    cells *= tgn_[d];
-  }
-  tglo_ = glo;
-  tstart_.assign(cells + 1, 0);
-  for (int pass = 0; pass < 2; ++pass) {
-    if (pass == 1) {
-      for (std::size_t i = 0; i < cells; ++i) tstart_[i + 1] += tstart_[i];
-      titems_.resize(tstart_[cells]);
-      tcount_.assign(tstart_.begin(), tstart_.end() - 1);
-    }
-    for (std::uint32_t t : act_) {
-      std::array<int, 3> a, b;
-      for (int d = 0; d < 3; ++d) {
-        const double x0 = hx_[3 * tris_[3 * t] + d], x1 = hx_[3 * tris_[3 * t + 1] + d], x2 = hx_[3 * tris_[3 * t + 2] + d];
-        const double tl = std::min({x0, x1, x2}) - r, th = std::max({x0, x1, x2}) + r;
-        a[d] = std::clamp(static_cast<int>(std::floor((tl - glo[d]) / tcell_)), 0, tgn_[d] - 1);
-        b[d] = std::clamp(static_cast<int>(std::floor((th - glo[d]) / tcell_)), 0, tgn_[d] - 1);
-      }
-      for (int k = a[2]; k <= b[2]; ++k)
-        for (int j = a[1]; j <= b[1]; ++j)
-          for (int i = a[0]; i <= b[0]; ++i) {
-            const std::size_t id = i + static_cast<std::size_t>(tgn_[0]) * (j + static_cast<std::size_t>(tgn_[1]) * k);
-            if (pass == 0) ++tstart_[id + 1];
-            else titems_[tcount_[id]++] = t;
-          }
-    }
-  }
+  while (count() > 2000000) h *= 1.5;
+  tgrid_.setGeometry(glo, {h, h, h}, CellGrid::cellsCovering(glo, ghi, h));
+  tgrid_.build(
+      act_.size(),
+      [&](std::size_t q, CellGrid::Extent& a, CellGrid::Extent& b) {
+        const std::uint32_t t = act_[q];
+        for (int d = 0; d < 3; ++d) {
+          const double x0 = hx_[3 * tris_[3 * t] + d], x1 = hx_[3 * tris_[3 * t + 1] + d], x2 = hx_[3 * tris_[3 * t + 2] + d];
+          a[d] = tgrid_.cell(d, std::min({x0, x1, x2}) - r);
+          b[d] = tgrid_.cell(d, std::max({x0, x1, x2}) + r);
+        }
+      },
+      act_.data());
 }
 
 // The contact point of particle P with triangle t (eq. 22-27 and the edge/vertex extension):
@@ -393,33 +359,28 @@ void ShipIce::contactParticles(const Model& m, std::array<std::vector<double>, 3
                                const std::array<double, 3>& ghi) {
   const auto& u = m.displacement();
   const auto& vel = m.velocity();
+  const double pcell = pgrid_.size(0);
   std::array<int, 3> pa, pb;
   for (int d = 0; d < 3; ++d) {
-    pa[d] = std::clamp(static_cast<int>(std::floor((glo[d] - um[d] - lo_[d]) / pcell_)), 0, pn_[d] - 1);
-    pb[d] = std::clamp(static_cast<int>(std::floor((ghi[d] + um[d] - lo_[d]) / pcell_)), 0, pn_[d] - 1);
-    if (ghi[d] + um[d] < lo_[d] - pcell_ || glo[d] - um[d] > hi_[d] + pcell_) return;
+    pa[d] = pgrid_.cell(d, glo[d] - um[d]);
+    pb[d] = pgrid_.cell(d, ghi[d] + um[d]);
+    if (ghi[d] + um[d] < lo_[d] - pcell || glo[d] - um[d] > hi_[d] + pcell) return;
   }
   double* const F[3] = {f[0].data(), f[1].data(), f[2].data()};
   ContactPoint c;
   for (int k = pa[2]; k <= pb[2]; ++k)
     for (int j = pa[1]; j <= pb[1]; ++j)
-      for (int i = pa[0]; i <= pb[0]; ++i) {
-        const std::size_t pc = i + static_cast<std::size_t>(pn_[0]) * (j + static_cast<std::size_t>(pn_[1]) * k);
-        for (std::uint32_t q = pstart_[pc]; q < pstart_[pc + 1]; ++q) {
-          const std::uint32_t kk = pitems_[q];
+      for (int i = pa[0]; i <= pb[0]; ++i)
+        for (const std::uint32_t kk : pgrid_.items(pgrid_.flat(i, j, k))) {
           const std::uint32_t g = sites_[kk];
           const double p[3] = {ref_[0][kk] + u[0][g], ref_[1][kk] + u[1][g], ref_[2][kk] + u[2][g]};
           bool inside = true;
           for (int d = 0; d < 3; ++d) inside = inside && p[d] >= glo[d] && p[d] <= ghi[d];
           if (!inside) continue;
           ++candidates_;
-          int ci[3];
-          for (int d = 0; d < 3; ++d) ci[d] = std::clamp(static_cast<int>(std::floor((p[d] - glo[d]) / tcell_)), 0, tgn_[d] - 1);
-          const std::size_t tc = ci[0] + static_cast<std::size_t>(tgn_[0]) * (ci[1] + static_cast<std::size_t>(tgn_[1]) * ci[2]);
-          for (std::uint32_t w = tstart_[tc]; w < tstart_[tc + 1]; ++w)
-            if (contactPoint(p, titems_[w], law.r, c)) applyContactLaw(law, vel, g, titems_[w], c, F);
+          for (const std::uint32_t t : tgrid_.items(tgrid_.cellOf(p)))
+            if (contactPoint(p, t, law.r, c)) applyContactLaw(law, vel, g, t, c, F);
         }
-      }
 }
 
 void ShipIce::applyContact(const Model& m, std::array<std::vector<double>, 3>& f) {

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "floe/cell_grid.hpp"
 #include "floe/module.hpp"
 #include "floe/params.hpp"
 #include "pd_model.hpp"
@@ -134,10 +135,7 @@ class ShipIce {
   std::vector<double> ref_[3];        // their reference positions
   std::array<double, 3> lo_{0, 0, 0}, hi_{0, 0, 0};  // reference bounding box of the sites
 
-  // Static grid of the particles by reference position (CSR).
-  double pcell_ = 1;
-  std::array<int, 3> pn_{1, 1, 1};
-  std::vector<std::uint32_t> pstart_, pitems_;
+  CellGrid pgrid_;  // static grid of the particles (indices into sites_) by reference position
 
   // Hull.
   bool hull_on_ = false, have_prev_ = false;
@@ -147,12 +145,10 @@ class ShipIce {
   bool flip_ = false;                       // triangles clockwise seen from outside
   std::vector<std::uint32_t> vowner_;       // per vertex: the triangle that handles its region
 
-  // Per step: active triangles, their grid (CSR), normals.
-  std::vector<std::uint32_t> act_, tstart_, titems_, tcount_;
+  // Per step: active triangles, their grid, normals.
+  std::vector<std::uint32_t> act_;
+  CellGrid tgrid_;
   std::vector<double> tn_;  // unit outward normal per triangle (3 each)
-  std::array<int, 3> tgn_{1, 1, 1};
-  std::array<double, 3> tglo_{0, 0, 0};
-  double tcell_ = 1;
 
   // Diagnostics of the last step.
   std::array<double, 3> fsum_{0, 0, 0};  // sum of contact forces on the particles [N]

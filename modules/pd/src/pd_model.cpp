@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "floe/checkpoint.hpp"
+#include "floe/vec3.hpp"
 
 namespace floe::pd {
 
@@ -374,23 +375,17 @@ bool Model::crossesPrecrack(const std::array<double, 3>& a, const std::array<dou
   }
   for (const auto& p : cfg_.crack_planes) {
     // Solve a + t (b - a) = o + u A + v B.
-    const std::array<double, 3> d{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-    const std::array<double, 3> r{a[0] - p.origin[0], a[1] - p.origin[1], a[2] - p.origin[2]};
-    auto cross = [](const std::array<double, 3>& x, const std::array<double, 3>& y) {
-      return std::array<double, 3>{x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
-    };
-    auto dot = [](const std::array<double, 3>& x, const std::array<double, 3>& y) {
-      return x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
-    };
-    const auto nrm = cross(p.a, p.b);
-    const double den = dot(d, nrm);
+    const Vec3 A = toVec3(p.a), B = toVec3(p.b);
+    const Vec3 d = toVec3(b) - toVec3(a), r = toVec3(a) - toVec3(p.origin);
+    const Vec3 nrm = A.cross(B);
+    const double den = d.dot(nrm);
     if (den == 0) continue;
-    const double t = -dot(r, nrm) / den;
+    const double t = -r.dot(nrm) / den;
     if (t <= 0 || t >= 1) continue;
-    const std::array<double, 3> h{r[0] + t * d[0], r[1] + t * d[1], r[2] + t * d[2]};
+    const Vec3 h = r + t * d;
     // h = u A + v B: solve with the 2x2 Gram system.
-    const double aa = dot(p.a, p.a), ab = dot(p.a, p.b), bb = dot(p.b, p.b);
-    const double ha = dot(h, p.a), hb = dot(h, p.b);
+    const double aa = A.squaredNorm(), ab = A.dot(B), bb = B.squaredNorm();
+    const double ha = h.dot(A), hb = h.dot(B);
     const double det = aa * bb - ab * ab;
     const double u = (ha * bb - hb * ab) / det, v = (hb * aa - ha * ab) / det;
     if (u >= 0 && u <= 1 && v >= 0 && v <= 1) return true;

@@ -2,6 +2,11 @@
 // no state, inline so that the contact loop (contact.cpp) keeps them in its body. The order of
 // the floating-point operations is the contact loop's (its results are bitwise those of before
 // the split).
+// Scalar, not floe::Vec3 (Eigen), unlike the geometry outside the PD kernel library: this code is
+// compiled with FMA contraction (floe_pd_core), under which Eigen's dot product (a packet product
+// of x and y, then z) rounds differently from these contracted formulas. Measured with Eigen here:
+// ship_ice_small's contact forces differed from the first contact step on (2.6e-16 relative, 5e-13
+// after 0.3 s of contact), and with them every later step of every contact scene.
 //
 // A triangle is A, B, C (counter-clockwise seen from the side n points to); n its unit normal.
 #pragma once

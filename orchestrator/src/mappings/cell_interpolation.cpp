@@ -37,7 +37,7 @@ Located locate(const MeshData& rows, const MeshData& cols, const std::string& wh
   // Bucket the cells by their bounding boxes.
   double bmin[3], bmax[3];
   bbox(cols.points, bmin, bmax);
-  Grid g(bmin, bmax, ncell);
+  CellGrid g = boxGrid(bmin, bmax, ncell);
   std::vector<double> cmin(3 * ncell), cmax(3 * ncell);
   double size = 0;
   for (std::size_t c = 0; c < ncell; ++c) {
@@ -53,15 +53,13 @@ Located locate(const MeshData& rows, const MeshData& cols, const std::string& wh
       }
     }
     for (int d = 0; d < 3; ++d) size = std::max(size, cmax[3 * c + d] - cmin[3 * c + d]);
-    int lo[3], hi[3];
+  }
+  g.build(ncell, [&](std::size_t c, CellGrid::Extent& lo, CellGrid::Extent& hi) {
     for (int d = 0; d < 3; ++d) {
       lo[d] = g.cell(d, cmin[3 * c + d]);
       hi[d] = g.cell(d, cmax[3 * c + d]);
     }
-    for (int z = lo[2]; z <= hi[2]; ++z)
-      for (int y = lo[1]; y <= hi[1]; ++y)
-        for (int x = lo[0]; x <= hi[0]; ++x) g.buckets[g.flat(x, y, z)].push_back(static_cast<std::uint32_t>(c));
-  }
+  });
   const double tol = 1e-9 * size;
   const double xi_tol = 1e-9;
 
@@ -73,8 +71,7 @@ Located locate(const MeshData& rows, const MeshData& cols, const std::string& wh
     bool in_box = true;
     for (int d = 0; d < 3; ++d) in_box &= p[d] >= bmin[d] - tol && p[d] <= bmax[d] + tol;
     if (in_box) {
-      const auto& cand = g.buckets[g.flat(g.cell(0, p[0]), g.cell(1, p[1]), g.cell(2, p[2]))];
-      for (std::uint32_t c : cand) {
+      for (const std::uint32_t c : g.items(g.cellOf(p))) {
         bool inside = true;
         int dims = hex ? 3 : 2;
         for (int d = 0; d < dims; ++d) inside &= p[d] >= cmin[3 * c + d] - tol && p[d] <= cmax[3 * c + d] + tol;

@@ -1,5 +1,5 @@
-// Geometry shared by the mappings in this folder: a bucket grid over a bounding box, the
-// bounding box of a point list and a point for the messages.
+// Geometry shared by the mappings in this folder: the cell grid (floe/cell_grid.hpp) sized for
+// a bounding box, the bounding box of a point list and a point for the messages.
 #pragma once
 
 #include <algorithm>
@@ -10,31 +10,27 @@
 #include <string>
 #include <vector>
 
+#include "floe/cell_grid.hpp"
+
 namespace floe::orch::mappings {
 
-// A uniform bucket grid over a bounding box.
-struct Grid {
-  double lo[3], h[3];
-  int n[3];
-  std::vector<std::vector<std::uint32_t>> buckets;
-
-  Grid(const double* bmin, const double* bmax, std::size_t items) {
-    double cells = std::max<double>(1.0, std::cbrt(static_cast<double>(items)));
-    for (int d = 0; d < 3; ++d) {
-      double ext = std::max(bmax[d] - bmin[d], 1e-300);
-      n[d] = std::max(1, std::min(256, static_cast<int>(cells)));
-      lo[d] = bmin[d];
-      h[d] = ext / n[d];
-      if (bmax[d] - bmin[d] <= 0) n[d] = 1;
-    }
-    buckets.resize(static_cast<std::size_t>(n[0]) * n[1] * n[2]);
+// The mappings' grid over a bounding box for `items` items: about cbrt(items) cells per
+// direction (1 to 256), one cell across a flat direction.
+inline CellGrid boxGrid(const double* bmin, const double* bmax, std::size_t items) {
+  const double cells = std::max<double>(1.0, std::cbrt(static_cast<double>(items)));
+  std::array<double, 3> lo{}, h{};
+  CellGrid::Extent n{};
+  for (int d = 0; d < 3; ++d) {
+    const double ext = std::max(bmax[d] - bmin[d], 1e-300);
+    n[d] = std::max(1, std::min(256, static_cast<int>(cells)));
+    lo[d] = bmin[d];
+    h[d] = ext / n[d];
+    if (bmax[d] - bmin[d] <= 0) n[d] = 1;
   }
-  int cell(int d, double x) const {
-    int i = static_cast<int>(std::floor((x - lo[d]) / h[d]));
-    return std::clamp(i, 0, n[d] - 1);
-  }
-  std::size_t flat(int i, int j, int k) const { return (static_cast<std::size_t>(k) * n[1] + j) * n[0] + i; }
-};
+  CellGrid g;
+  g.setGeometry(lo, h, n);
+  return g;
+}
 
 inline void bbox(const std::vector<double>& p, double* bmin, double* bmax) {
   for (int d = 0; d < 3; ++d) {

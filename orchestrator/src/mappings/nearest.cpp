@@ -4,49 +4,66 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
-#include "mappings/grid.hpp"
+#include <nanoflann.hpp>
 
 namespace floe::orch::mappings {
+
+namespace {
+// The column points as nanoflann's dataset (flat x y z).
+struct PointCloud {
+  const std::vector<double>& xyz;
+  std::size_t kdtree_get_point_count() const { return xyz.size() / 3; }
+  double kdtree_get_pt(std::size_t i, std::size_t d) const { return xyz[3 * i + d]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const { return false; }
+};
+using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud>, PointCloud, 3,
+                                                 std::uint32_t>;
+
+// nanoflann's result set for the one nearest point, ties to the lower index. worstDist is a
+// little above the best distance so that the tree also visits the leaves and branches that hold
+// a point at exactly that distance (its leaf test and its branch bound are strict or rounded);
+// addPoint alone decides which point wins.
+class NearestLowestIndex {
+ public:
+  bool addPoint(double dist, std::uint32_t index) {
+    if (dist < best_ || (dist == best_ && index < index_)) {
+      best_ = dist;
+      index_ = index;
+    }
+    return true;
+  }
+  double worstDist() const {
+    return best_ == std::numeric_limits<double>::infinity() ? best_
+                                                           : best_ * (1 + 1e-9) + std::numeric_limits<double>::denorm_min();
+  }
+  bool full() const { return index_ != kNone; }
+  std::size_t size() const { return full() ? 1 : 0; }
+  std::uint32_t index() const { return index_; }
+
+ private:
+  static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  double best_ = std::numeric_limits<double>::infinity();
+  std::uint32_t index_ = kNone;
+};
+}  // namespace
 
 Mapping nearest(const MeshData& rows, const MeshData& cols) {
   std::size_t nr = rows.pointCount(), nc = cols.pointCount();
   Mapping m(nc);
   if (nr > 0 && nc == 0)
     throw std::runtime_error("nearest mapping onto " + rows.name + ": mesh " + cols.name + " has no points");
-  double bmin[3], bmax[3];
-  bbox(cols.points, bmin, bmax);
-  Grid g(bmin, bmax, nc);
-  for (std::size_t j = 0; j < nc; ++j) {
-    const double* p = &cols.points[3 * j];
-    g.buckets[g.flat(g.cell(0, p[0]), g.cell(1, p[1]), g.cell(2, p[2]))].push_back(static_cast<std::uint32_t>(j));
-  }
+  if (nr == 0) return m;
+  if (nc >= std::numeric_limits<std::uint32_t>::max())
+    throw std::runtime_error("nearest mapping: mesh " + cols.name + " has more than 2^32 - 1 points");
+  const PointCloud cloud{cols.points};
+  const Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   for (std::size_t i = 0; i < nr; ++i) {
-    const double* p = &rows.points[3 * i];
-    int c[3] = {g.cell(0, p[0]), g.cell(1, p[1]), g.cell(2, p[2])};
-    double best = std::numeric_limits<double>::infinity();
-    std::uint32_t best_j = 0;
-    int maxr = std::max({g.n[0], g.n[1], g.n[2]});
-    for (int r = 0; r <= maxr; ++r) {
-      for (int k = c[2] - r; k <= c[2] + r; ++k)
-        for (int jj = c[1] - r; jj <= c[1] + r; ++jj)
-          for (int ii = c[0] - r; ii <= c[0] + r; ++ii) {
-            if (ii < 0 || jj < 0 || k < 0 || ii >= g.n[0] || jj >= g.n[1] || k >= g.n[2]) continue;
-            if (std::max({std::abs(ii - c[0]), std::abs(jj - c[1]), std::abs(k - c[2])}) != r) continue;
-            for (std::uint32_t j : g.buckets[g.flat(ii, jj, k)]) {
-              const double* q = &cols.points[3 * j];
-              double d = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]);
-              if (d < best || (d == best && j < best_j)) {
-                best = d;
-                best_j = j;
-              }
-            }
-          }
-      // Anything in ring r+1 is at least r * min(h) away.
-      double hmin = std::min({g.h[0], g.h[1], g.h[2]});
-      if (best < std::numeric_limits<double>::infinity() && r * hmin >= std::sqrt(best)) break;
-    }
-    m.addRow(best_j, 1.0);
+    NearestLowestIndex best;
+    tree.findNeighbors(best, &rows.points[3 * i], nanoflann::SearchParams());
+    m.addRow(best.index(), 1.0);
   }
   return m;
 }

@@ -1,5 +1,5 @@
-// nearest: each target point takes the value of the nearest source point (a bucket grid over
-// the source points; ties go to the lower index). Any meshes, points only included.
+// nearest: each target point takes the value of the nearest source point (a k-d tree over the
+// source points, nanoflann; ties go to the lower index). Any meshes, points only included.
 #pragma once
 
 #include "mapping.hpp"

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "floe/vec3.hpp"
 #include "mappings/cell_interpolation.hpp"
 
 namespace floe::orch::mappings {
@@ -114,11 +115,9 @@ Mapping projection(const MeshData& rows, const MeshData& cols) {
       for (std::size_t a = 0; a < segment[f].size(); ++a) X[a] = &cols.points[3 * segment[f][a]];
       double w[cells::kMaxNodes] = {0, 0, 0, 0, 0, 0, 0, 0}, x[3] = {0, 0, 0};
       if (!hex) {  // edge X0-X1: the closest point, clamped to the edge
-        double num = 0, den = 0;
-        for (int d = 0; d < 3; ++d) {
-          num += (p[d] - X[0][d]) * (X[1][d] - X[0][d]);
-          den += (X[1][d] - X[0][d]) * (X[1][d] - X[0][d]);
-        }
+        const auto x0 = vec3At(X[0]);
+        const Vec3 e = vec3At(X[1]) - x0;
+        const double num = (vec3At(p) - x0).dot(e), den = e.squaredNorm();
         const double t = std::clamp(den > 0 ? num / den : 0.0, 0.0, 1.0);
         w[0] = 1 - t;
         w[1] = t;
@@ -155,7 +154,7 @@ Mapping projection(const MeshData& rows, const MeshData& cols) {
       }
       for (std::size_t q = 0; q < segment[f].size(); ++q)
         for (int d = 0; d < 3; ++d) x[d] += w[q] * X[q][d];
-      const double dist = (x[0] - p[0]) * (x[0] - p[0]) + (x[1] - p[1]) * (x[1] - p[1]) + (x[2] - p[2]) * (x[2] - p[2]);
+      const double dist = (vec3At(x) - vec3At(p)).squaredNorm();
       if (dist < best) {
         best = dist;
         best_f = f;

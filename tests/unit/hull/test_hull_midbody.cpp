@@ -127,10 +127,10 @@ TEST_CASE("vertex regions: stem within h of the stem line, flanks, flat bottom, 
     REQUIRE(reg.size() == m.vertexCount());
     // The stem line of the bow: x = z / tan(phi), y = 0, from the keel to the deck.
     const double t = std::tan(p.stem_angle_deg * kPi / 180), z0 = -p.draft, z1 = p.depth - p.draft;
-    const std::array<double, 3> a{z0 / t, 0, z0}, b{z1 / t, 0, z1};
+    const floe::Vec3 a(z0 / t, 0, z0), b(z1 / t, 0, z1);
     std::map<Region, int> count;
     for (std::size_t i = 0; i < m.vertexCount(); ++i) {
-      const std::array<double, 3> q{m.points[3 * i], m.points[3 * i + 1], m.points[3 * i + 2]};
+      const floe::Vec3 q = floe::vec3At(m.points, static_cast<std::int64_t>(i));
       const double d = distanceToPolyline(q, {a, b});  // the exact line, not the sampled one
       ++count[reg[i]];
       INFO("vertex " << i << " at " << q[0] << ", " << q[1] << ", " << q[2] << ": distance " << d);

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <random>
 
 #include "mapping.hpp"
@@ -194,6 +195,42 @@ TEST_CASE("a point outside every cell is an error naming it", "[mapping]") {
   nocells.name = "x/points";
   nocells.points = {0, 0, 0};
   CHECK_THROWS_WITH(mappings::cellInterpolation(pts, nocells), Catch::Contains("hex8, hex27 or quad4"));
+}
+
+TEST_CASE("nearest mapping: ties go to the lowest index, on a lattice and with duplicate points", "[mapping]") {
+  // Source: a 6 x 5 x 3 lattice of spacing 0.5, every point listed twice (the copy after the
+  // originals). Targets: the lattice points themselves, the cell centres and the edge and face
+  // midpoints (equidistant from 2, 4 or 8 sources), and points outside the lattice.
+  MeshData a, b;
+  a.name = "a";
+  b.name = "b";
+  for (int copy = 0; copy < 2; ++copy)
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 5; ++j)
+        for (int i = 0; i < 6; ++i) a.points.insert(a.points.end(), {0.5 * i, 0.5 * j, 0.5 * k});
+  for (int k = -1; k < 6; ++k)
+    for (int j = -1; j < 10; ++j)
+      for (int i = -1; i < 12; ++i) b.points.insert(b.points.end(), {0.25 * i, 0.25 * j, 0.25 * k});
+  Mapping m = mappings::nearest(b, a);
+  std::vector<double> ua(a.pointCount()), ub(b.pointCount());
+  for (std::size_t i = 0; i < ua.size(); ++i) ua[i] = static_cast<double>(i);
+  m.apply(ua, ub, 1);
+  std::size_t ties = 0;
+  for (std::size_t j = 0; j < b.pointCount(); ++j) {
+    // brute force, the squared distance summed in x, y, z order; the first of equals wins
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t bi = 0, equal = 0;
+    for (std::size_t i = 0; i < a.pointCount(); ++i) {
+      double d = 0;
+      for (int c = 0; c < 3; ++c) d += (a.points[3 * i + c] - b.points[3 * j + c]) * (a.points[3 * i + c] - b.points[3 * j + c]);
+      if (d < best) best = d, bi = i, equal = 1;
+      else if (d == best) ++equal;
+    }
+    ties += equal > 1;
+    INFO("target " << j);
+    CHECK(ub[j] == static_cast<double>(bi));
+  }
+  CHECK(ties == b.pointCount());  // every target has at least the two copies at the same distance
 }
 
 TEST_CASE("nearest mapping picks the nearest point; its transpose preserves the total", "[mapping]") {

@@ -160,7 +160,7 @@ TEST_CASE("closest point of the triangle: face, each edge, each vertex", "[pd][c
 
 TEST_CASE("closest point of a skewed triangle in space against a brute-force barycentric search", "[pd][contact]") {
   const double A[3] = {0.3, -0.2, 1.1}, B[3] = {2.1, 0.4, 0.7}, C[3] = {0.9, 1.8, 1.9};
-  double n[3];
+  double n[3] = {0, 0, 0};
   REQUIRE(floe::pd::triangleUnitNormal(A, B, C, n));
   std::mt19937 rng(12345);
   std::uniform_real_distribution<double> U(-1.5, 3.5);
