@@ -204,6 +204,20 @@ def window_means(d, s, width=2.0):
     return out
 
 
+def max_speed(d, s):
+    """The fastest particle over the steady window [m/s] (results.h5 pd/max_speed_m_per_s, on the
+    recorded steps), None for a run made before that scalar existed. A few particles flying far
+    faster than the hull (3 kn is 1.54 m/s) show energy the global balance guard does not see."""
+    with h5py.File(os.path.join(d, "results.h5"), "r") as f:
+        if "pd/max_speed_m_per_s" not in f:
+            return None
+        t = f["time"][:]
+        v = f["pd/max_speed_m_per_s"][:]
+    t0, t1 = s["steady_window_s"]
+    m = (t >= t0) & (t <= t1)
+    return float(v[m].max()) if m.any() else None
+
+
 def window_span(wm):
     """The 2-s window means' range as table text, in MN."""
     return f"{min(wm) / 1e6:.2f}-{max(wm) / 1e6:.2f}" if wm else "-"
@@ -245,6 +259,7 @@ def cmd_plot(a):
                "steady_ice_resistance_std_N": s["steady_ice_resistance_std_N"], "steady_window_s": s["steady_window_s"],
                "window_means_2s_N": wm, "wall_s": s["wall_s"], "steps": s["steps"], "particles": s.get("particles"),
                "broken_bonds": s.get("broken_bonds"), "floe_count": s.get("floe_count"),
+               "max_particle_speed_m_per_s": max_speed(d, s),
                "lindqvist_crushing_bending_N": cb, "lindqvist_crushing_bending_static_N": cb / (1 + 1.4 * fn),
                "lindqvist_total_N": lq["lindqvist_total_N"], "riska_total_N": lq["riska_total_N"],
                "error_vs_crushing_bending": R / cb - 1}
@@ -329,7 +344,8 @@ def cmd_thickness(a):
                      "steady_ice_resistance_std_N": s["steady_ice_resistance_std_N"],
                      "steady_window_s": s["steady_window_s"], "window_means_2s_N": window_means(d, s),
                      "particles": s.get("particles"), "steps": s["steps"], "wall_s": s["wall_s"],
-                     "broken_bonds": s.get("broken_bonds"), "lindqvist_crushing_bending_N": cb,
+                     "broken_bonds": s.get("broken_bonds"), "max_particle_speed_m_per_s": max_speed(d, s),
+                     "lindqvist_crushing_bending_N": cb,
                      "lindqvist_total_N": lq["lindqvist_total_N"], "riska_total_N": lq["riska_total_N"],
                      "error_vs_crushing_bending": R / cb - 1})
     if a.previous:

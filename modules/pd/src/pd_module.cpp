@@ -467,6 +467,7 @@ void PdModule::advance(const floe::StepInfo& step) {
   }
   steps_ = step.step + 1;
   const auto t0 = std::chrono::steady_clock::now();
+  if (step.scalars_recorded) max_speed_ = maxParticleSpeed();
   checkGuards(step);
   time_guard_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -569,9 +570,23 @@ void PdModule::writeData(const std::string& mesh, const std::string& field, std:
   model_.embeddedForce(values.data());
 }
 
+// The largest |v| over the real particles (a max: the same for any thread count).
+double PdModule::maxParticleSpeed() const {
+  const auto& sites = model_.particleSites();
+  const auto& v = model_.velocity();
+  const double *vx = v[0].data(), *vy = v[1].data(), *vz = v[2].data();
+  const std::uint32_t* s = sites.data();
+  const std::size_t n = sites.size();
+  double v2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : v2)
+  for (std::size_t p = 0; p < n; ++p) v2 = std::max(v2, vx[s[p]] * vx[s[p]] + vy[s[p]] * vy[s[p]] + vz[s[p]] * vz[s[p]]);
+  return std::sqrt(v2);
+}
+
 void PdModule::scalars(floe::Scalars& out) const {
   const auto& s = model_.sums();
   out.set("kinetic_energy", s.kinetic);
+  out.set("max_speed_m_per_s", max_speed_);
   if (cfg_.energy) {
     out.set("strain_energy", s.strain);
     out.set("total_energy", s.kinetic + s.strain);

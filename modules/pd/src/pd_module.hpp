@@ -78,6 +78,7 @@ class PdModule : public floe::Module {
   double guard_floor_ = 0;  // 1/2 E (1e-9)^2 V_body: a run at rest (checkpointed)
   double stable_dt_ = 0;
   void checkGuards(const floe::StepInfo& step);
+  double maxParticleSpeed() const;
   void setExternalForces();  // Model::external_forces: short-range, then water and hull contact
   void setupSheetBending();
   Model model_;
@@ -87,6 +88,10 @@ class PdModule : public floe::Module {
   // Wall time [s] of the short-range forces, of ShipIce::apply (hull contact, buoyancy, drag)
   // and of the guards, in this process (*_wall_s summary keys: wall times, not results; not checkpointed).
   double time_short_range_s_ = 0, time_contact_s_ = 0, time_water_flow_s_ = 0, time_guard_s_ = 0;
+  // The largest particle speed |v| of the last recorded step [m/s] (scalar max_speed_m_per_s): a
+  // local check beside the energy balance, which bounds the whole body and misses a few fast
+  // particles in a large one (docs/robustness.md).
+  double max_speed_ = 0;
   WaterFlow flow_;          // water.flow: potential flow under the sheet (added mass, waves): water_flow.hpp
   double dt_ = 0;
   std::uint64_t steps_ = 0;

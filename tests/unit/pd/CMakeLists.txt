@@ -8,6 +8,8 @@ floe_add_test(pd_checkpoint SOURCES test_pd_checkpoint.cpp LIBS floe_pd_core flo
 floe_add_test(pd_short_range SOURCES test_pd_short_range.cpp LIBS floe_pd_core LABELS pd TIMEOUT 240)
 floe_add_test(pd_floes SOURCES test_pd_floes.cpp LIBS floe_pd_core floe_test_support LABELS pd RUNS floe floe-pd floe-hull TIMEOUT 300)
 floe_add_test(pd_water SOURCES test_pd_water.cpp LIBS floe_pd_core LABELS pd TIMEOUT 180)
+# The recorded fastest-particle speed (max_speed_m_per_s) against |v| written out.
+floe_add_test(pd_max_speed SOURCES test_pd_max_speed.cpp LIBS floe_pd_core LABELS pd TIMEOUT 60)
 
 # floe-pd against LAMMPS peri/pmb (issue 14, section 5): needs `lmp` on PATH (Debian's lammps).
 floe_add_test(pd_lammps SOURCES test_lammps.cpp LIBS floe_pd_core LABELS pd TIMEOUT 300)
