@@ -39,7 +39,28 @@ void Model::build(const Config& cfg) {
   volume_ = dim_ == 3 ? dx_ * dx_ * dx_ : dx_ * dx_ * cfg.thickness;
   law_ = bondLaw(cfg);
 
-  // Lattice index range covering all boxes.
+  buildLattice(cfg);
+  buildStencil(cfg);
+  // Sites: the lattice without padding (a neighbour outside the lattice or across a row end is
+  // never bonded: neighbour() checks the lattice indices), plus `slack_` = P sites before and
+  // after it. The kernel visits offset k of a row only where some particle of the row has that
+  // bond, i.e. the neighbour line exists; the other particles of the row then address that line
+  // shifted by at most P sites along x, so P sites of slack keep every access in memory (the
+  // slack and the row overhangs are never bonded; the slack stays at u = 0).
+  slack_ = static_cast<std::size_t>(pad_);
+  sites_ = static_cast<std::size_t>(np_[0]) * np_[1] * np_[2] + 2 * slack_;
+  if (sites_ >= (1ull << 32)) throw std::invalid_argument("lattice too large (2^32 sites)");
+  if (cfg.partial_volume_moments) matchMoments();
+  setBondConstants();
+
+  buildParticles(cfg);
+  buildBonds(cfg);
+  buildSurfaceCorrection(cfg);
+  initializeState(cfg);
+}
+
+// The lattice index range covering every box, the padding P and the site counts.
+void Model::buildLattice(const Config& cfg) {
   std::array<long, 3> lo{0, 0, 0}, hi{0, 0, 0};
   bool first = true;
   auto cover = [&](const Box& b) {
@@ -65,8 +86,11 @@ void Model::build(const Config& cfg) {
       n_[d] = 1; np_[d] = 1; imin_[d] = 0;
     }
   }
+}
 
-  // Stencil: all lattice offsets with 0 < |xi| <= delta, in memory order.
+// The stencil: every lattice offset with 0 < |xi| <= delta, in memory order, with its xi, |xi|,
+// beta and n_d^2 / 2.
+void Model::buildStencil(const Config& cfg) {
   off_.clear(); len_.clear(); beta_.clear(); step_.clear();
   for (int d = 0; d < 3; ++d) { xi_[d].clear(); half_n2_[d].clear(); }
   const int P = pad_;
@@ -88,21 +112,12 @@ void Model::build(const Config& cfg) {
         half_n2_[1].push_back(0.5 * b * b / r2);
         half_n2_[2].push_back(0.5 * c * c / r2);
       }
-  const int K = stencilSize();
-  words_ = (K + 63) / 64;
-  // Sites: the lattice without padding (a neighbour outside the lattice or across a row end is
-  // never bonded: neighbour() checks the lattice indices), plus `slack_` = P sites before and
-  // after it. The kernel visits offset k of a row only where some particle of the row has that
-  // bond, i.e. the neighbour line exists; the other particles of the row then address that line
-  // shifted by at most P sites along x, so P sites of slack keep every access in memory (the
-  // slack and the row overhangs are never bonded; the slack stays at u = 0).
-  slack_ = static_cast<std::size_t>(P);
-  sites_ = static_cast<std::size_t>(np_[0]) * np_[1] * np_[2] + 2 * slack_;
-  if (sites_ >= (1ull << 32)) throw std::invalid_argument("lattice too large (2^32 sites)");
-  if (cfg.partial_volume_moments) matchMoments();
-  setBondConstants();
+  words_ = (stencilSize() + 63) / 64;
+}
 
-  // Existence.
+// Which sites hold a particle (regions minus holes, plus the embedded boxes), the rows (runs of
+// particles along x) and the particle order.
+void Model::buildParticles(const Config& cfg) {
   exists_.assign(sites_, 0);
   embedded_.assign(sites_, 0);
   const double tol = kTol * dx_;
@@ -139,7 +154,12 @@ void Model::build(const Config& cfg) {
   }
   n_particles_ = particle_sites_.size();
   if (n_particles_ == 0) throw std::invalid_argument("the regions hold no particle");
+}
 
+// The bond masks (the reference family minus the pre-cracks), the kernel's offset groups and the
+// offsets with bonds in each row.
+void Model::buildBonds(const Config& cfg) {
+  const int K = stencilSize();
   // Bonds: reference family (both ends exist, not embedded-embedded), then pre-cracks.
   bits_.assign(static_cast<std::size_t>(words_) * sites_, 0);
   beta_sum0_.assign(sites_, 0.0);
@@ -174,7 +194,11 @@ void Model::build(const Config& cfg) {
   for (std::size_t r = 0; r < rows_.size(); ++r)
     for (std::uint32_t i = 0; i < rows_[r].length; ++i)
       for (int w = 0; w < words_; ++w) row_active_[r * words_ + w] |= bits_[static_cast<std::size_t>(w) * sites_ + rows_[r].start + i];
+}
 
+// The surface-correction factors g_d, and the embedded bonds' weight.
+void Model::buildSurfaceCorrection(const Config& cfg) {
+  const int K = stencilSize();
   // Surface correction (Madenci & Oterkus energy method): under u_d = eps x_d the bond stretch
   // is eps n_d^2, so W_i(d) = c eps^2/4 * V sum_k beta n_d^4 |xi| over the reference family;
   // the continuum value is c eps^2/4 * T with T = pi delta^4/5 (3D), pi t delta^3/4 (2D).
@@ -224,7 +248,12 @@ void Model::build(const Config& cfg) {
     for (std::uint32_t g : embedded_sites_)
       for (int d = 0; d < 3; ++d) gcorr_[d][g] *= s;
   }
+}
 
+// u, v, f at rest, then the initial velocities, body forces and prescribed boundaries; the per-row
+// buffers and the sums.
+void Model::initializeState(const Config& cfg) {
+  const double tol = kTol * dx_;
   // Fields.
   for (int d = 0; d < 3; ++d) {
     u_[d].assign(sites_, 0.0);

@@ -243,6 +243,13 @@ class Model {
   template <bool k3D, bool kEnergy, bool kCorrection, class R>
   void forceKernel();
   void integrate(std::uint64_t n, double dt, const double* adr_global);
+  // The phases of build(), in order (pd_model.cpp).
+  void buildLattice(const Config& cfg);
+  void buildStencil(const Config& cfg);
+  void buildParticles(const Config& cfg);
+  void buildBonds(const Config& cfg);
+  void buildSurfaceCorrection(const Config& cfg);
+  void initializeState(const Config& cfg);
   bool crossesPrecrack(const std::array<double, 3>& a, const std::array<double, 3>& b) const;
   double bondStiffnessSum(std::size_t g) const;
   bool bondIntact(std::size_t g, int k) const {
