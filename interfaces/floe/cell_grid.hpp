@@ -1,7 +1,7 @@
 // A uniform grid of cells over a box, with the items of each cell in compressed rows (CSR): the
 // one spatial grid of the hull contact (particles by reference position, triangles per step) and
-// of the mappings (cells by bounding box, points for the nearest search). Header-only and inline:
-// the contact loop keeps the lookups in its body.
+// of the cell-interpolation mapping (cells by bounding box). Header-only and inline: the contact
+// loop keeps the lookups in its body.
 //
 // Items are listed in each cell in the order they were given, as a counting sort leaves them, so
 // that every search visits candidates in the same order however the grid was sized. Its storage
@@ -67,19 +67,10 @@ class CellGrid {
     }
   }
 
-  // Points (3 doubles each): every point in the one cell that holds it.
-  void buildPoints(const double* xyz, std::size_t count) {
-    build(count, [&](std::size_t q, Extent& a, Extent& b) {
-      for (int d = 0; d < 3; ++d) a[d] = b[d] = cell(d, xyz[3 * q + d]);
-    });
-  }
-
   std::span<const std::uint32_t> items(std::size_t flat_cell) const {
     return {items_.data() + start_[flat_cell], items_.data() + start_[flat_cell + 1]};
   }
-  const Extent& extent() const { return n_; }
   std::size_t cellCount() const { return static_cast<std::size_t>(n_[0]) * n_[1] * n_[2]; }
-  double lo(int d) const { return lo_[d]; }
   double size(int d) const { return h_[d]; }
 
  private:

@@ -1,4 +1,5 @@
-// 3-vectors for the geometry of the hull mesh, its regions, the pre-cracks and the contact:
+// 3-vectors for the geometry of the hull mesh and its regions, the hull forces, the pre-cracks,
+// the FEM face areas and the mappings (not the hull contact: triangle_geometry.hpp says why):
 // Eigen's fixed-size vector, so that sums, cross and dot products, norms and normals are written
 // once (Eigen) instead of in every file. Storage stays flat (x0 y0 z0 x1 ...): vec3At maps a point
 // of such an array without a copy.

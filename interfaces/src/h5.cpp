@@ -86,11 +86,23 @@ bool writeArray(Hid loc, const std::string& path, std::span<const T> values, std
   return values.empty() || H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0;
 }
 
-long long valueCount(Hid loc, const std::string& path) {
-  Id set(H5Dopen2(loc, path.c_str(), H5P_DEFAULT));
-  if (!set.valid()) return -1;
-  Id space(H5Dget_space(set));
+namespace {
+// The number of values of an open dataset; -1 where its dataspace cannot be read.
+long long pointCount(Hid set) {
+  const Id space(H5Dget_space(set));
   return space.valid() ? static_cast<long long>(H5Sget_simple_extent_npoints(space)) : -1;
+}
+
+// The whole of an open dataset into out (n values), converted to T.
+template <class T>
+bool readWhole(Hid set, T* out, std::size_t n) {
+  return n == 0 || H5Dread(set, nativeType<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out) >= 0;
+}
+}  // namespace
+
+long long valueCount(Hid loc, const std::string& path) {
+  const Id set(H5Dopen2(loc, path.c_str(), H5P_DEFAULT));
+  return set.valid() ? pointCount(set) : -1;
 }
 
 std::vector<unsigned long long> extent(Hid dataset) {
@@ -102,9 +114,8 @@ std::vector<unsigned long long> extent(Hid dataset) {
 
 template <class T>
 bool readInto(Hid loc, const std::string& path, T* out, std::size_t n) {
-  Id set(H5Dopen2(loc, path.c_str(), H5P_DEFAULT));
-  if (!set.valid()) return false;
-  return n == 0 || H5Dread(set, nativeType<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out) >= 0;
+  const Id set(H5Dopen2(loc, path.c_str(), H5P_DEFAULT));
+  return set.valid() && readWhole(set, out, n);
 }
 
 template <class T>
@@ -112,11 +123,10 @@ Read readArray(Hid loc, const std::string& path, std::vector<T>& out) {
   out.clear();
   const Id set(H5Dopen2(loc, path.c_str(), H5P_DEFAULT));
   if (!set.valid()) return Read::Missing;
-  const Id space(H5Dget_space(set));
-  const hssize_t n = space.valid() ? H5Sget_simple_extent_npoints(space) : -1;
+  const long long n = pointCount(set);
   if (n < 0) return Read::Failed;
   out.resize(static_cast<std::size_t>(n));
-  if (n == 0 || H5Dread(set, nativeType<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) >= 0) return Read::Ok;
+  if (readWhole(set, out.data(), out.size())) return Read::Ok;
   out.clear();
   return Read::Failed;
 }

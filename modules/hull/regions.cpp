@@ -7,15 +7,14 @@
 namespace floe::hull {
 
 namespace {
-using V3 = Vec3;
-V3 vtx(const TriMesh& m, std::int64_t i) { return vec3At(m.points, i); }
+Vec3 vtx(const TriMesh& m, std::int64_t i) { return vec3At(m.points, i); }
 
 // The horizontal unit direction of the heading and the port direction across it (z x d).
-bool horizontalFrame(const std::array<double, 3>& heading, V3& d, V3& e) {
+bool horizontalFrame(const std::array<double, 3>& heading, Vec3& d, Vec3& e) {
   const double n = std::hypot(heading[0], heading[1]);
   if (!(n > 0)) return false;
-  d = V3(heading[0] / n, heading[1] / n, 0.0);
-  e = V3(-d[1], d[0], 0.0);
+  d = Vec3(heading[0] / n, heading[1] / n, 0.0);
+  e = Vec3(-d[1], d[0], 0.0);
   return true;
 }
 
@@ -25,17 +24,17 @@ template <class F>
 void sectionPoints(const TriMesh& m, double level, F&& f) {
   for (std::size_t t = 0; t < m.triangleCount(); ++t)
     for (int e = 0; e < 3; ++e) {
-      const V3 a = vtx(m, m.triangles[3 * t + e]), b = vtx(m, m.triangles[3 * t + (e + 1) % 3]);
+      const Vec3 a = vtx(m, m.triangles[3 * t + e]), b = vtx(m, m.triangles[3 * t + (e + 1) % 3]);
       if (a[2] == level) f(a);
       if ((a[2] < level && b[2] > level) || (a[2] > level && b[2] < level)) {
         const double s = (level - a[2]) / (b[2] - a[2]);
-        f(V3{a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]), level});
+        f(Vec3{a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]), level});
       }
     }
 }
 
 double extent(const TriMesh& m) {
-  V3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
   for (std::size_t i = 0; i < m.vertexCount(); ++i)
     for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], m.points[3 * i + c]), hi[c] = std::max(hi[c], m.points[3 * i + c]);
   return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
@@ -44,10 +43,10 @@ double extent(const TriMesh& m) {
 
 WaterlineGeometry waterlineGeometry(const TriMesh& m, const std::array<double, 3>& heading) {
   WaterlineGeometry g;
-  V3 d, e;
+  Vec3 d, e;
   if (!horizontalFrame(heading, d, e)) return g;
   std::vector<std::array<double, 2>> sw;  // (along, across) of the waterline's points
-  sectionPoints(m, 0.0, [&](const V3& p) { sw.push_back({p.dot(d), p.dot(e)}); });
+  sectionPoints(m, 0.0, [&](const Vec3& p) { sw.push_back({p.dot(d), p.dot(e)}); });
   if (sw.empty()) return g;
   double wmax = -1e300, wmin = 1e300, smax = -1e300;
   for (auto& [s, w] : sw) wmax = std::max(wmax, w), wmin = std::min(wmin, w), smax = std::max(smax, s);
@@ -68,16 +67,16 @@ WaterlineGeometry waterlineGeometry(const TriMesh& m, const std::array<double, 3
 }
 
 std::vector<Vec3> stemLine(const TriMesh& m, const std::array<double, 3>& heading, int levels) {
-  std::vector<V3> line;
-  V3 d, e;
+  std::vector<Vec3> line;
+  Vec3 d, e;
   if (!horizontalFrame(heading, d, e) || m.vertexCount() == 0 || levels < 1) return line;
   double zlo = 1e300, zhi = -1e300;
   for (std::size_t i = 0; i < m.vertexCount(); ++i) zlo = std::min(zlo, m.points[3 * i + 2]), zhi = std::max(zhi, m.points[3 * i + 2]);
   for (int j = 0; j <= levels; ++j) {
     const double z = j == levels ? zhi : zlo + (zhi - zlo) * double(j) / levels;
     double best = -1e300;
-    V3 fore = V3::Zero();
-    sectionPoints(m, z, [&](const V3& p) {
+    Vec3 fore = Vec3::Zero();
+    sectionPoints(m, z, [&](const Vec3& p) {
       if (p.dot(d) > best) best = p.dot(d), fore = p;
     });
     if (best > -1e300) line.push_back(fore);
@@ -88,9 +87,9 @@ std::vector<Vec3> stemLine(const TriMesh& m, const std::array<double, 3>& headin
 double distanceToPolyline(const Vec3& p, const std::vector<Vec3>& line) {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < line.size(); ++i) {
-    const V3& a = line[i];
-    const V3& b = i + 1 < line.size() ? line[i + 1] : line[i];
-    const V3 ab = b - a, ap = p - a;
+    const Vec3& a = line[i];
+    const Vec3& b = i + 1 < line.size() ? line[i + 1] : line[i];
+    const Vec3 ab = b - a, ap = p - a;
     const double L2 = ab.squaredNorm();
     const double s = L2 > 0 ? std::clamp(ap.dot(ab) / L2, 0.0, 1.0) : 0.0;
     best = std::min(best, (ap - s * ab).norm());
@@ -105,14 +104,14 @@ std::vector<Region> hullRegions(const TriMesh& m, const std::array<double, 3>& h
   const WaterlineGeometry wl = waterlineGeometry(m, heading);
   const double len_tol = 1e-6 * extent(m);
   const bool has_midbody = wl.ok && wl.parallelLength() > len_tol;
-  V3 d{1, 0, 0}, e{0, 1, 0};
+  Vec3 d{1, 0, 0}, e{0, 1, 0};
   horizontalFrame(heading, d, e);
-  const V3 aft = -toVec3(heading) / toVec3(heading).norm();
+  const Vec3 aft = -toVec3(heading) / toVec3(heading).norm();
   const double c1 = std::cos(1.0 * 3.14159265358979323846 / 180.0);
   std::vector<char> any_down(nv, 0), all_down(nv, 1);
   for (std::size_t t = 0; t < m.triangleCount(); ++t) {
-    const V3 a = vtx(m, m.triangles[3 * t]), b = vtx(m, m.triangles[3 * t + 1]), c = vtx(m, m.triangles[3 * t + 2]);
-    V3 n = (b - a).cross(c - a);
+    const Vec3 a = vtx(m, m.triangles[3 * t]), b = vtx(m, m.triangles[3 * t + 1]), c = vtx(m, m.triangles[3 * t + 2]);
+    Vec3 n = (b - a).cross(c - a);
     const double nn = n.norm();
     if (!(nn > 0)) continue;
     n /= nn;
@@ -125,7 +124,7 @@ std::vector<Region> hullRegions(const TriMesh& m, const std::array<double, 3>& h
     }
   }
   for (std::size_t i = 0; i < nv; ++i) {
-    const V3 p = vtx(m, static_cast<std::int64_t>(i));
+    const Vec3 p = vtx(m, static_cast<std::int64_t>(i));
     if (!line.empty() && distanceToPolyline(p, line) <= stem_distance) r[i] = Region::Stem;
     else if (any_down[i] && all_down[i]) r[i] = Region::Bottom;
     else if (has_midbody && p.dot(d) < wl.full_first_s - len_tol) r[i] = Region::Midbody;

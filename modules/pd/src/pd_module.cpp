@@ -467,7 +467,7 @@ void PdModule::advance(const floe::StepInfo& step) {
   }
   steps_ = step.step + 1;
   const auto t0 = std::chrono::steady_clock::now();
-  if (step.scalars_recorded) max_speed_ = maxParticleSpeed();
+  if (step.scalars_recorded) max_speed_ = std::max(0.0, fastestParticle().second);
   checkGuards(step);
   time_guard_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -506,22 +506,10 @@ void PdModule::checkGuards(const floe::StepInfo& step) {
       throw std::runtime_error(buf);
     }
   }
-  auto fastest = [&](double& vmax) {
-    const auto& sites = model_.particleSites();
-    const auto& v = model_.velocity();
-    std::size_t worst = 0;
-    vmax = -1;
-    for (std::size_t p = 0; p < sites.size(); ++p) {
-      const std::uint32_t g = sites[p];
-      const double w = std::sqrt(v[0][g] * v[0][g] + v[1][g] * v[1][g] + v[2][g] * v[2][g]);
-      if (w > vmax) { vmax = w; worst = p; }
-    }
-    return worst;
-  };
+
   if (!std::isfinite(e)) {
     // The state is finite but its energy overflows: name the fastest particle.
-    double vmax = 0;
-    const std::size_t worst = fastest(vmax);
+    const auto [worst, vmax] = fastestParticle();
     const auto& sites = model_.particleSites();
     const auto x = sites.empty() ? std::array<double, 3>{0, 0, 0} : model_.position(sites[worst]);
     buf = fmt::format(
@@ -539,8 +527,7 @@ void PdModule::checkGuards(const floe::StepInfo& step) {
   const double floor = kWorkFloor * guard_.workAbs() + s.impulse + guard_floor_;
   const double bound = guard_.bound(work, floor);
   if (!(E > bound)) return;
-  double vmax = 0;
-  const std::size_t worst = fastest(vmax);
+  const auto [worst, vmax] = fastestParticle();
   const auto& sites = model_.particleSites();
   const auto x = sites.empty() ? std::array<double, 3>{0, 0, 0} : model_.position(sites[worst]);
   std::string hint = "dt above the stable limit?";
@@ -570,17 +557,22 @@ void PdModule::writeData(const std::string& mesh, const std::string& field, std:
   model_.embeddedForce(values.data());
 }
 
-// The largest |v| over the real particles (a max: the same for any thread count).
-double PdModule::maxParticleSpeed() const {
+// The fastest real particle: its index in particleSites() (the first of equal speeds) and its |v|
+// (-1 without particles).
+std::pair<std::size_t, double> PdModule::fastestParticle() const {
   const auto& sites = model_.particleSites();
   const auto& v = model_.velocity();
-  const double *vx = v[0].data(), *vy = v[1].data(), *vz = v[2].data();
-  const std::uint32_t* s = sites.data();
-  const std::size_t n = sites.size();
-  double v2 = 0;
-#pragma omp parallel for schedule(static) reduction(max : v2)
-  for (std::size_t p = 0; p < n; ++p) v2 = std::max(v2, vx[s[p]] * vx[s[p]] + vy[s[p]] * vy[s[p]] + vz[s[p]] * vz[s[p]]);
-  return std::sqrt(v2);
+  std::size_t worst = 0;
+  double vmax = -1;
+  for (std::size_t p = 0; p < sites.size(); ++p) {
+    const std::uint32_t g = sites[p];
+    const double w = std::sqrt(v[0][g] * v[0][g] + v[1][g] * v[1][g] + v[2][g] * v[2][g]);
+    if (w > vmax) {
+      vmax = w;
+      worst = p;
+    }
+  }
+  return {worst, vmax};
 }
 
 void PdModule::scalars(floe::Scalars& out) const {

@@ -3,6 +3,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "floe/energy_guard.hpp"
@@ -78,7 +79,7 @@ class PdModule : public floe::Module {
   double guard_floor_ = 0;  // 1/2 E (1e-9)^2 V_body: a run at rest (checkpointed)
   double stable_dt_ = 0;
   void checkGuards(const floe::StepInfo& step);
-  double maxParticleSpeed() const;
+  std::pair<std::size_t, double> fastestParticle() const;
   void setExternalForces();  // Model::external_forces: short-range, then water and hull contact
   void setupSheetBending();
   Model model_;

@@ -22,8 +22,8 @@ int expectedCell(double x, double lo, double h, int n) {
 TEST_CASE("cell grid: geometry, clamping and cell counts") {
   CellGrid g;
   g.setGeometry({-1.0, 0.0, 2.0}, {0.5, 0.25, 1.0}, {4, 8, 0});
-  CHECK(g.extent() == CellGrid::Extent{4, 8, 1});  // a zero count becomes one cell
-  CHECK(g.cellCount() == 32);
+  CHECK(g.cellCount() == 32);  // 4 x 8 x 1: a zero count becomes one cell
+  CHECK(g.cell(2, 1e9) == 0);
   CHECK(g.cell(0, -1.0) == 0);
   CHECK(g.cell(0, -0.5) == 1);
   CHECK(g.cell(0, -0.5000001) == 0);
@@ -47,7 +47,9 @@ TEST_CASE("cell grid: points land in their cell, in the order given") {
   const std::array<double, 3> lo{0, 0, 0}, h{0.4, 0.3, 0.7};
   const CellGrid::Extent ext{5, 7, 3};
   g.setGeometry(lo, h, ext);
-  g.buildPoints(xyz.data(), n);
+  g.build(n, [&](std::size_t q, CellGrid::Extent& a, CellGrid::Extent& b) {
+    for (int d = 0; d < 3; ++d) a[d] = b[d] = g.cell(d, xyz[3 * q + d]);
+  });
   std::vector<std::vector<std::uint32_t>> expected(g.cellCount());
   for (std::size_t q = 0; q < n; ++q) {
     int c[3];
